@@ -63,6 +63,7 @@ std::map<std::string, BenchMedian> RunBenchmarks(const BenchOptions& options) {
   std::vector<std::string> args_s = {"canyon-bench",
                                      "--benchmark_repetitions=" + std::to_string(options.repetitions),
                                      "--benchmark_filter=" + options.filter};
+  if (options.interleave) args_s.push_back("--benchmark_enable_random_interleaving=true");
   if (options.min_time_s > 0) {
     args_s.push_back("--benchmark_min_time=" + std::to_string(options.min_time_s));
   }

@@ -13,6 +13,9 @@ struct BenchOptions {
   int repetitions = 5;
   double min_time_s = 0.0;  // 0 = Google Benchmark's default
   std::string filter = ".*";
+  // Interleave the repetitions of different benchmarks in random order, so that a ratio of two
+  // of them (1 vs 2 workers) is not biased by the machine's state drifting during the run.
+  bool interleave = false;
 };
 
 struct BenchMedian {

@@ -48,10 +48,12 @@ void RegisterThreads(std::shared_ptr<montecarlo::TrialExecutor> ex, int64_t tota
       std::vector<int64_t> sink(threads, 0);
       for (int t = 0; t < threads; ++t) {
         pool.emplace_back([&, t] {
+          int64_t local = 0;  // a local sum: sink[t] neighbours share a cache line
           for (int64_t k = t; k < kBlock; k += threads) {
             const montecarlo::TrialRecord r = ex->Run((offset + k) % total);
-            sink[t] += static_cast<int64_t>(r.metrics_json.size());
+            local += static_cast<int64_t>(r.metrics_json.size());
           }
+          sink[t] = local;
         });
       }
       for (auto& th : pool) th.join();
@@ -99,6 +101,7 @@ void RegisterBenchMonteCarloCommand(CommandRegistry& r) {
         })->Unit(benchmark::kMillisecond)->UseRealTime();
         BenchOptions bo;
         bo.repetitions = *reps;
+        bo.interleave = true;
         const auto med = RunBenchmarks(bo);
         std::filesystem::remove(db);
         auto rate = [&med](const std::string& k) {
