@@ -28,6 +28,7 @@ canyon_library(canyon_estimator
     rtk/signal_plan.cc
     rtk/range_model.cc
     rtk/sd_epoch.cc
+    rtk/sd_code_fde.cc
     rtk/dd_code_position.cc
     rtk/slip_detector.cc
     rtk/rtk_state.cc

@@ -88,13 +88,13 @@ std::string SatellitesCsv(const RtkRunResult& run) {
 
 std::string EpochsCsv(const RtkRunResult& run) {
   std::string s = "week,tow,quality,num_sats,ratio,adop_cycles,success_rate_bootstrap,"
-                  "num_fixed_ambiguities,slips,age_s,receiver_clock_s\n";
+                  "num_fixed_ambiguities,slips,age_s,receiver_clock_s,code_excluded\n";
   char buf[256];
   for (const RtkEpochSolution& e : run.epochs) {
-    std::snprintf(buf, sizeof(buf), "%d,%.3f,%d,%d,%.3f,%.5f,%.6f,%d,%d,%.3f,%.9f\n",
+    std::snprintf(buf, sizeof(buf), "%d,%.3f,%d,%d,%.3f,%.5f,%.6f,%d,%d,%.3f,%.9f,%d\n",
                   e.time.week(), e.time.tow_s(), static_cast<int>(e.quality), e.num_sats,
                   std::min(e.ratio, 999.9), e.adop_cycles, e.success_rate_bootstrap,
-                  e.num_fixed_ambiguities, e.slips, e.age_s, e.receiver_clock_s);
+                  e.num_fixed_ambiguities, e.slips, e.age_s, e.receiver_clock_s, e.code_excluded);
     s += buf;
   }
   return s;

@@ -20,7 +20,7 @@ std::optional<DdCodeSolution> SolveDdCodePosition(const Eigen::Vector3d& p_start
     std::vector<bool> usable(n);
     std::vector<double> var(n);
     for (int i = 0; i < n; ++i) {
-      usable[i] = e->above_mask[i] && e->obs[i].has_code();
+      usable[i] = e->above_mask[i] && e->obs[i].has_code() && !e->Excluded(i);
       var[i] = e->obs[i].var_code_m2;
     }
     const std::vector<DdPair> pairs = FormDdPairs(e->obs, usable, options.qzss_with_gps);

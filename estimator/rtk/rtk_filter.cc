@@ -13,6 +13,7 @@
 #include "estimator/rtk/dd_code_position.h"
 #include "estimator/rtk/kalman_update.h"
 #include "estimator/rtk/range_model.h"
+#include "estimator/rtk/sd_code_fde.h"
 #include "estimator/rtk/sd_epoch.h"
 
 namespace canyon {
@@ -87,14 +88,15 @@ void RtkFilter::UpdateAmbiguities(const SdEpoch& e, double dt, int* slips,
   *half_cycle = sr.half_cycle;
   for (size_t i = 0; i < e.obs.size(); ++i) {
     const int a = state_.AmbIndex(e.obs[i].sat, e.obs[i].frequency);
-    if (sr.slip[i] && state_.active(a)) state_.Deactivate(a);
+    if ((sr.slip[i] || e.Excluded(i)) && state_.active(a)) state_.Deactivate(a);
   }
   const double q = options_.ambiguity_process_noise_cycles;
   for (int i : state_.ActiveAmbiguities()) state_.P()(i, i) += q * q * std::abs(dt);
   const double var0 = options_.initial_ambiguity_sigma_cycles * options_.initial_ambiguity_sigma_cycles;
-  for (const SdObservation& o : e.obs) {
+  for (size_t i = 0; i < e.obs.size(); ++i) {
+    const SdObservation& o = e.obs[i];
     const int a = state_.AmbIndex(o.sat, o.frequency);
-    if (state_.active(a) || !o.has_phase() || !o.has_code()) continue;
+    if (state_.active(a) || !o.has_phase() || !o.has_code() || e.Excluded(i)) continue;
     state_.Init(a, o.sd_phase_cycles() - o.sd_code_m() / o.wavelength_m, var0);
     state_.info(a) = AmbiguityInfo{};
   }
@@ -135,6 +137,13 @@ RtkEpochSolution RtkFilter::Process(const ObsEpoch& rover, const ObsEpoch* base,
   SdEpoch e = BuildSdEpoch(rover, *base, rover_states, base_states_, p_base_, plan_, options_);
   const double dt = last_time_ ? rover.time - *last_time_ : 0.0;
   const int nk = state_.num_kinematic();
+
+  // 1. Code FDE: satellites whose SD code fails the w-test lose their rows for this epoch.
+  if (options_.code_fde.enabled) {
+    const SdCodeFdeResult fde = SdCodeFde(last_position_.value_or(p_base_), options_, &e);
+    e.excluded = fde.excluded;
+    sol.code_excluded = fde.num_excluded_sats;
+  }
 
   // 2. Position prior.
   const std::optional<DdCodeSolution> code =
@@ -187,9 +196,9 @@ RtkEpochSolution RtkFilter::Process(const ObsEpoch& rover, const ObsEpoch* base,
   auto set_usable = [&]() {
     for (int i = 0; i < n_obs; ++i) {
       const SdObservation& o = e.obs[i];
-      usable_code[i] = e.above_mask[i] && o.has_code();
-      usable_phase[i] =
-          e.above_mask[i] && o.has_phase() && state_.active(state_.AmbIndex(o.sat, o.frequency));
+      usable_code[i] = e.above_mask[i] && o.has_code() && !e.Excluded(i);
+      usable_phase[i] = e.above_mask[i] && o.has_phase() && !e.Excluded(i) &&
+                        state_.active(state_.AmbIndex(o.sat, o.frequency));
     }
   };
   set_usable();

@@ -17,6 +17,21 @@ namespace canyon {
 
 enum class ArMode { kOff, kContinuous, kInstantaneous, kFixAndHold };
 
+// Fault detection and exclusion on the SD code each epoch (sd_code_fde.h). RTKLIB's relpos has
+// none (only the 30 m innovation gate, pos2-rejionno); in a city its float solution then
+// carries the NLOS code errors into the ambiguities. Excluded satellites lose their code and
+// carrier rows for the epoch and their ambiguities are reset.
+struct RtkCodeFdeOptions {
+  bool enabled = true;
+  double alpha = 1e-3;     // false-alarm probability of the global chi-square test
+  int max_exclusions = 8;  // satellites per epoch
+  int min_redundancy = 2;  // rows minus unknowns kept while excluding
+  // The test's code sigma is the weighting model's times this (the RTKLIB-style elevation
+  // model, 0.3 m at zenith, describes open-sky noise; code multipath on LOS signals in a
+  // street is metres).
+  double sigma_scale = 1.0;
+};
+
 struct RtkOptions {
   // Signals and satellites.
   int num_frequencies = 2;           // 1: L1/E1/B1I only, 2: plus L2/E5b/B2I (pos1-frequency)
@@ -58,6 +73,7 @@ struct RtkOptions {
   double max_innovation_m = 30.0;             // pos2-rejionno
   double max_age_s = 30.0;                    // pos2-maxage: base epoch age limit
 
+  RtkCodeFdeOptions code_fde;
   DdWeightOptions weights;
 
   bool IsValid(std::string* why) const;

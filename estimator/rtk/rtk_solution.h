@@ -45,6 +45,7 @@ struct RtkEpochSolution {
   double success_rate_bootstrap = 0.0;
   int num_fixed_ambiguities = 0;
   int slips = 0;          // slips detected this epoch (LLI + geometry-free + Doppler)
+  int code_excluded = 0;  // satellites excluded by the code FDE (sd_code_fde.h)
   std::vector<RtkSatRecord> sats;
 };
 

@@ -24,6 +24,9 @@ struct SdEpoch {
   std::vector<double> azimuth_rad;
   std::vector<std::string> carrier_code;  // RINEX code of the carrier used ("1C"), or empty  // at the rover (after UpdateRover)
   std::vector<bool> above_mask;     // rover and base elevation >= mask (after UpdateRover)
+  std::vector<bool> excluded;       // by the code FDE this epoch (sd_code_fde.h); empty = none
+
+  bool Excluded(size_t i) const { return i < excluded.size() && excluded[i]; }
 };
 
 // SD observations of the satellites both receivers see with usable ephemeris. The base

@@ -1,7 +1,9 @@
 // The RTK filter pieces against closed forms, and the whole filter on noise-free synthetic
 // observations made from real broadcast orbits (GSI navigation file): true position and true
 // DD integers recovered; a cycle slip (LLI) re-fixed with the new integer.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -13,6 +15,9 @@
 #include "core/signals.h"
 #include "estimator/rtk/kalman_update.h"
 #include "estimator/rtk/range_model.h"
+#include "estimator/rtk/sd_code_fde.h"
+#include "estimator/rtk/sd_epoch.h"
+#include "estimator/rtk/signal_plan.h"
 #include "estimator/rtk/rtk_run.h"
 #include "estimator/rtk/slip_detector.h"
 #include "tests/util/test_data.h"
@@ -87,10 +92,11 @@ TEST(SlipDetector, LliGeometryFreeAndDoppler) {
   EXPECT_FALSE(rb.slip[0] || rb.slip[1] || rb.slip[3]);
 }
 
-// Noise-free observations consistent with the filter's model, for a receiver at p.
+// Noise-free observations consistent with the filter's model, for a receiver at p. `nlos_m`:
+// an excess path (m) added to the code and carrier of these PRNs (a reflection only).
 ObsEpoch MakeEpoch(const EphemerisStore& eph, GpsTime t, const Eigen::Vector3d& p,
                    double clock_m, const std::map<int, std::array<int, 2>>& n,
-                   const std::set<int>& lli) {
+                   const std::set<int>& lli, const std::map<int, double>& nlos_m = {}) {
   ObsEpoch e;
   e.time = t;
   const Geodetic g = EcefToGeodetic(p);
@@ -114,10 +120,12 @@ ObsEpoch MakeEpoch(const EphemerisStore& eph, GpsTime t, const Eigen::Vector3d& 
       SignalObservation s;
       s.signal = Signal{GnssSystem::kGps, bands[f], f == 0 ? 'C' : 'W'};
       const double lam = *WavelengthM(GnssSystem::kGps, bands[f]);
-      s.pseudorange_m = m.range_m + clock_m;
+      auto extra = nlos_m.find(sat.prn);
+      const double excess_m = extra == nlos_m.end() ? 0.0 : extra->second;
+      s.pseudorange_m = m.range_m + clock_m + excess_m;
       auto it = n.find(sat.prn);
       const int amb = it == n.end() ? 0 : it->second[f];
-      s.carrier_cycles = (m.range_m + clock_m) / lam + amb;
+      s.carrier_cycles = (m.range_m + clock_m + excess_m) / lam + amb;
       s.lli = lli.count(sat.prn) ? 1 : 0;
       so.signals.push_back(s);
     }
@@ -195,6 +203,110 @@ TEST(RtkRun, RejectsBadBaseAndNoCommonEpochs) {
   r = RunRtk(rover, base, eph, Eigen::Vector3d(-3978241.958, 3382840.234, 3649900.853), opt);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("ratio_threshold"), std::string::npos);
+}
+
+// A reflected-only (NLOS) satellite: its code and carrier are 25 m long on every frequency.
+// The SD code FDE must find it, also when it is the highest satellite (the DD master, which a
+// test on DD rows could not single out), and the RTK with the FDE then fixes at the true
+// position; without it, the float solution carries the excess path.
+class RtkNlos : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto dir = test::DataPath("real/rtklib_gsi_0759_3040");
+    if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no GSI data under " << dir;
+    auto nav = ReadRinexNav((dir / "07590920.05n").string());
+    ASSERT_TRUE(nav.ok());
+    eph_ = EphemerisStore(*nav);
+    for (int prn = 1; prn <= 32; ++prn) {
+      n_rover_[prn] = {prn * 7 - 100, prn * 3 + 11};
+      n_base_[prn] = {-prn * 5, prn * 13 - 40};
+    }
+    // The satellites in view at t0 by elevation at the rover (highest first).
+    const ObsEpoch e = MakeEpoch(eph_, t0_, p_rover_, 0.0, n_rover_, {});
+    std::vector<std::pair<double, int>> el;
+    for (const SatObservation& so : e.sats) {
+      const auto st = eph_.ComputeForPseudorange(so.sat, t0_, so.signals[0].pseudorange_m);
+      el.push_back({ModelRange(*st, p_rover_, t0_).elevation_rad, so.sat.prn});
+    }
+    std::sort(el.rbegin(), el.rend());
+    for (const auto& [elev, prn] : el) by_elevation_.push_back(prn);
+  }
+  // 20 epochs, 30 s apart, with the NLOS satellites given.
+  RtkRunResult Run(const std::map<int, double>& nlos, bool fde) {
+    ObsData rover, base;
+    for (int k = 0; k < 20; ++k) {
+      const GpsTime t = t0_.PlusSeconds(30.0 * k);
+      rover.epochs.push_back(MakeEpoch(eph_, t, p_rover_, 1234.5 + k, n_rover_, {}, nlos));
+      base.epochs.push_back(MakeEpoch(eph_, t, p_base_, -77.0 * k, n_base_, {}));
+    }
+    rover.header.obs_types['G'] = {"C1C", "L1C", "C2W", "L2W"};
+    base.header.obs_types = rover.header.obs_types;
+    RtkOptions opt;
+    opt.use_glonass = opt.use_galileo = opt.use_beidou = opt.use_qzss = false;
+    opt.code_fde.enabled = fde;
+    auto run = RunRtk(rover, base, eph_, p_base_, opt);
+    EXPECT_TRUE(run.ok());
+    return run.ok() ? *run : RtkRunResult{};
+  }
+  EphemerisStore eph_;
+  std::map<int, std::array<int, 2>> n_rover_, n_base_;
+  std::vector<int> by_elevation_;
+  const GpsTime t0_ = GpsTime::FromWeekTow(1316, 518400.0);
+  const Eigen::Vector3d p_base_{-3978241.958, 3382840.234, 3649900.853};
+  const Eigen::Vector3d p_rover_{-3976219.187, 3382371.604, 3652511.141};
+};
+
+TEST_F(RtkNlos, SdCodeFdeExcludesTheReflectedSatelliteEvenAsMaster) {
+  ASSERT_GE(by_elevation_.size(), 7u);
+  for (const int bad : {by_elevation_[0], by_elevation_[3]}) {
+    const ObsEpoch rover = MakeEpoch(eph_, t0_, p_rover_, 99.0, n_rover_, {}, {{bad, 25.0}});
+    const ObsEpoch base = MakeEpoch(eph_, t0_, p_base_, 7.0, n_base_, {});
+    std::map<SatId, SatState> rs, bs;
+    for (const SatObservation& so : rover.sats) {
+      rs[so.sat] = *eph_.ComputeForPseudorange(so.sat, t0_, so.signals[0].pseudorange_m);
+    }
+    for (const SatObservation& so : base.sats) {
+      bs[so.sat] = *eph_.ComputeForPseudorange(so.sat, t0_, so.signals[0].pseudorange_m);
+    }
+    RtkOptions opt;
+    opt.use_glonass = opt.use_galileo = opt.use_beidou = opt.use_qzss = false;
+    ObsData hdr;
+    hdr.header.obs_types['G'] = {"C1C", "L1C", "C2W", "L2W"};
+    const SignalPlan plan(hdr.header, hdr.header);
+    SdEpoch e = BuildSdEpoch(rover, base, rs, bs, p_base_, plan, opt);
+    const SdCodeFdeResult r = SdCodeFde(p_base_, opt, &e);
+    ASSERT_TRUE(r.valid);
+    EXPECT_TRUE(r.chi2_passed);
+    EXPECT_EQ(r.num_excluded_sats, 1) << "bad G" << bad;
+    for (size_t i = 0; i < e.obs.size(); ++i) {
+      EXPECT_EQ(r.excluded[i], e.obs[i].sat.prn == bad) << e.obs[i].sat.ToString();
+    }
+    EXPECT_LT((r.p_ecef_m - p_rover_).norm(), 1e-3);
+    // Clean epoch: nothing excluded.
+    const ObsEpoch clean = MakeEpoch(eph_, t0_, p_rover_, 99.0, n_rover_, {});
+    SdEpoch c = BuildSdEpoch(clean, base, rs, bs, p_base_, plan, opt);
+    const SdCodeFdeResult rc = SdCodeFde(p_base_, opt, &c);
+    EXPECT_TRUE(rc.valid && rc.chi2_passed);
+    EXPECT_EQ(rc.num_excluded_sats, 0);
+  }
+}
+
+TEST_F(RtkNlos, FilterWithCodeFdeFixesAtTheTruthWithoutItDoesNot) {
+  ASSERT_GE(by_elevation_.size(), 7u);
+  const std::map<int, double> nlos = {{by_elevation_[2], 25.0}};
+  const RtkRunResult with = Run(nlos, true);
+  const RtkRunResult without = Run(nlos, false);
+  ASSERT_EQ(with.epochs.size(), 20u);
+  ASSERT_EQ(without.epochs.size(), 20u);
+  double worst_with = 0.0, mean_without = 0.0;
+  for (size_t k = 0; k < 20; ++k) {
+    EXPECT_EQ(with.epochs[k].code_excluded, 1);
+    worst_with = std::max(worst_with, (with.epochs[k].p_ecef_m - p_rover_).norm());
+    mean_without += (without.epochs[k].p_ecef_m - p_rover_).norm() / 20.0;
+    EXPECT_EQ(with.epochs[k].quality, RtkQuality::kFix);
+  }
+  EXPECT_LT(worst_with, 1e-3);
+  EXPECT_GT(mean_without, 0.5);  // the 25 m excess path leaks into the float solution
 }
 
 }  // namespace
