@@ -58,6 +58,7 @@ canyon_library(canyon_core
     lidar/sweep_geometry.cc
     lidar/lidar_sweep.cc
     lidar/sweep_file.cc
+    dataset_meta.cc
     lidar/point_cloud_export.cc
     config/imu_config.cc
     config/scene_config.cc

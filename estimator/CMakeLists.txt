@@ -49,6 +49,8 @@ canyon_library(canyon_estimator
     tdla/td_slip_detector.cc
     tdla/nlos_map.cc
     tdla/pose_graph.cc
+    tdla/tdla_window.cc
+    tdla/tdla_run.cc
     lidar/lidar_extrinsic.cc
     lidar/scan_cloud.cc
     lidar/deskew.cc
@@ -64,6 +66,7 @@ canyon_library(canyon_estimator
     lio/lio_options.cc
     lio/lio_estimator.cc
     lio/lio_run.cc
+    lio/lio_dataset.cc
   DEPS canyon_core Eigen3::Eigen Ceres::ceres
   PRIVATE_DEPS nanoflann::nanoflann
 )

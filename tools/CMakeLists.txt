@@ -28,6 +28,7 @@ canyon_library(canyon_tools
     cmd_bench_scene.cc
     cmd_bench_embree.cc
     cmd_bench_lidar.cc
+    cmd_bench_lio.cc
     cmd_lambda.cc
     cmd_bench_lambda.cc
     cmd_report.cc

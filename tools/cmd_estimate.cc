@@ -141,14 +141,6 @@ std::vector<PosRecord> ToPosRecords(const std::vector<SppEpochResult>& res) {
   return out;
 }
 
-Status WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) return Failure("cannot write " + path.string());
-  return Status::Ok();
-}
-
 int RunEstimate(EstimateArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (a.method == "lio") {  // LiDAR/IMU only: no GNSS inputs (tools/estimate_lio.h)
@@ -172,7 +164,8 @@ int RunEstimate(EstimateArgs a) {
         "hksc137c.21o for 2021-05-17) and import again with canyon urbannav --base B.obs "
         "(see docs/urbannav.md)"));
   }
-  if (a.method == "lc") {  // tools/estimate_tdla.h
+  if (a.method == "lc" || a.method == "3dla" || a.method == "3dla-ne" ||
+      a.method == "3dla-cl") {  // tools/estimate_tdla.h
     return RunTdlaEstimate({a.method, a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
                             a.elevation_mask_deg, a.init_pose, a.lio_window,
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map});
@@ -182,7 +175,7 @@ int RunEstimate(EstimateArgs a) {
                            a.elevation_mask_deg});
   }
   if (a.method != "spp") {
-    return ReportError(BadInput("method '" + a.method + "' is not available (known: spp, rtk, lio, lc)"));
+    return ReportError(BadInput("method '" + a.method + "' is not available (known: spp, rtk, lio, lc, 3dla, 3dla-ne, 3dla-cl)"));
   }
   SppOptions opt;
   opt.elevation_mask_deg = a.elevation_mask_deg;
@@ -252,7 +245,7 @@ int RunEstimate(EstimateArgs a) {
                                                                  FormatPosFile(info, pos)},
                             {"solution.csv", FormatCsv(res)},
                             {"run.json", run.dump(2) + "\n"}}) {
-    Status w = WriteText(out->Path(name), text);
+    Status w = WriteFileAtomic(out->Path(name), text);
     if (!w) return ReportError(w.error());
   }
   Status c = out->Commit();
@@ -274,7 +267,7 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--base", a->base, "Base RINEX observation file (-m rtk)");
   app->add_option("--nav", a->navs, "RINEX navigation file(s)")->expected(1, -1);
   app->add_option("--base-pos", a->base_pos, "Base antenna ECEF position X,Y,Z (m)");
-  app->add_option("-m,--method", a->method, "Method: spp, rtk, lio, lc")->capture_default_str();
+  app->add_option("-m,--method", a->method, "Method: spp, rtk, lio, lc, 3dla, 3dla-ne, 3dla-cl")->capture_default_str();
   app->add_option("-o,--out", a->out, "Output folder")->required();
   app->add_option("--spp-smoothing", a->smoothing, "spp: doppler (filter) or none")
       ->capture_default_str();

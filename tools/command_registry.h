@@ -57,6 +57,7 @@ void RegisterSceneCommand(CommandRegistry& r);
 void RegisterBenchSceneCommand(CommandRegistry& r);
 void RegisterBenchEmbreeCommand(CommandRegistry& r);
 void RegisterBenchLidarCommand(CommandRegistry& r);
+void RegisterBenchLioCommand(CommandRegistry& r);
 void RegisterLambdaCommand(CommandRegistry& r);
 void RegisterBenchLambdaCommand(CommandRegistry& r);
 void RegisterReportCommand(CommandRegistry& r);

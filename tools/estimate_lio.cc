@@ -14,8 +14,8 @@ int RunLioEstimate(const LioEstimateInputs& in) {
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
   std::cout << "canyon estimate -m lio: " << r->frames << " of " << r->sweep_files << " sweeps, "
-            << r->keyframes << " keyframes, " << r->estimate_s << " s (" << r->realtime_factor
-            << "x real time) -> "
+            << r->keyframes << " keyframes, " << r->estimate_cpu_s << " s CPU ("
+            << r->realtime_factor_cpu << "x real time; wall " << r->estimate_s << " s) -> "
             << (std::filesystem::path(in.out) / "solution.pos").string() << "\n";
   return 0;
 }

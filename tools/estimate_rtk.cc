@@ -127,14 +127,6 @@ nlohmann::json OptionsJson(const RtkOptions& o) {
           {"ionosphere", "none (DD)"}};
 }
 
-Status WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) return Failure("cannot write " + path.string());
-  return Status::Ok();
-}
-
 }  // namespace
 
 int RunRtkEstimate(const RtkEstimateInputs& in) {
@@ -236,7 +228,7 @@ int RunRtkEstimate(const RtkEstimateInputs& in) {
       {"rtk_epochs.csv", EpochsCsv(*run)},
       {"run.json", j.dump(2) + "\n"}};
   for (const auto& [name, text] : files) {
-    Status w = WriteText(out->Path(name), text);
+    Status w = WriteFileAtomic(out->Path(name), text);
     if (!w) return ReportError(w.error());
   }
   Status c = out->Commit();

@@ -12,7 +12,9 @@
 #include "core/geodesy.h"
 #include "core/solution/pos_file.h"
 #include "core/staged_output.h"
+#include "estimator/lio/lio_dataset.h"
 #include "estimator/tdla/pose_graph.h"
+#include "estimator/tdla/tdla_run.h"
 #include "tools/command_registry.h"
 #include "tools/estimate_lio.h"
 #include "tools/estimate_rtk.h"
@@ -28,39 +30,6 @@ constexpr int kLcGraphWindow = 100;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-struct LcMeta {
-  Geodetic origin;
-  Eigen::Vector3d lever_arm_m = Eigen::Vector3d::Zero();
-};
-
-// origin and gnss.lever_arm_body_m of DATASET/meta.json (docs/dataset.md).
-Result<LcMeta> ReadLcMeta(const fs::path& dataset) {
-  const fs::path p = dataset / "meta.json";
-  std::ifstream in(p);
-  if (!in) return NotFound("meta.json not found", p.string());
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) return BadInput("not valid JSON", p.string());
-  LcMeta m;
-  if (!j.contains("origin") || !j["origin"].is_object()) return BadInput("missing", p.string(), 0, "origin");
-  const auto& o = j["origin"];
-  for (const char* k : {"lat_deg", "lon_deg", "h_m"}) {
-    if (!o.contains(k) || !o[k].is_number()) {
-      return BadInput("missing number", p.string(), 0, std::string("origin.") + k);
-    }
-  }
-  m.origin = {o["lat_deg"].get<double>() * kDegToRad, o["lon_deg"].get<double>() * kDegToRad,
-              o["h_m"].get<double>()};
-  if (j.contains("gnss") && j["gnss"].is_object() && j["gnss"].contains("lever_arm_body_m")) {
-    const auto& v = j["gnss"]["lever_arm_body_m"];
-    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
-        !v[2].is_number()) {
-      return BadInput("must be [x, y, z]", p.string(), 0, "gnss.lever_arm_body_m");
-    }
-    m.lever_arm_m = {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-  }
-  return m;
 }
 
 struct LioPose {
@@ -105,7 +74,7 @@ Status CopyFile(const fs::path& from, const fs::path& to) {
 int RunLc(const TdlaEstimateInputs& in) {
   const auto t_begin = Clock::now();
   if (in.dataset.empty()) return ReportError(BadInput("-m lc needs a DATASET folder (LiDAR, IMU)"));
-  auto meta = ReadLcMeta(in.dataset);
+  auto meta = lio::ReadLioDatasetMeta(in.dataset);  // origin and gnss.lever_arm_body_m
   if (!meta.ok()) return ReportError(meta.error());
   const fs::path out_dir(in.out);
 
@@ -208,6 +177,36 @@ int RunLc(const TdlaEstimateInputs& in) {
   return 0;
 }
 
+// -m 3dla | 3dla-ne | 3dla-cl (estimator/tdla/tdla_run.h).
+int RunTdla(const TdlaEstimateInputs& in) {
+  if (in.dataset.empty()) {
+    return ReportError(BadInput("-m " + in.method + " needs a DATASET folder (LiDAR, IMU, GNSS)"));
+  }
+  tdla::TdlaRunRequest req;
+  req.method = in.method;
+  req.dataset = in.dataset;
+  req.out = in.out;
+  req.rover = in.rover;
+  req.base = in.base;
+  req.navs = in.navs;
+  req.base_pos = in.base_pos;
+  req.init_pose = in.init_pose;
+  req.lio_window = in.lio_window;
+  req.max_duration_s = in.lio_max_duration_s;
+  req.window.elevation_mask_deg = in.elevation_mask_deg;
+  req.window.nlos.window_keyframes = in.pcm_window;
+  req.window.vs.vs_weight = in.vs_weight;
+  req.window.corrected_map = in.nlos_map != "drifted";
+  auto r = tdla::RunTdlaOnDataset(req);
+  if (!r.ok()) return ReportError(r.error());
+  for (const std::string& w : r->warnings) Warn(w);
+  std::cout << "canyon estimate -m " << in.method << ": " << r->frames << " frames, " << r->fixed
+            << " fixed, " << r->float_ << " float, " << r->no_gnss << " without GNSS, "
+            << r->realtime_factor << "x real time -> " << (fs::path(in.out) / "solution.pos").string()
+            << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunTdlaEstimate(const TdlaEstimateInputs& in) {
@@ -219,9 +218,7 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
     return ReportError(BadInput("--vs-weight must be >= 0"));
   }
   if (in.method == "lc") return RunLc(in);
-  return ReportError(BadInput("method '" + in.method +
-                              "' is not assembled yet (the 3DLA factor graph components are in "
-                              "estimator/tdla/, see docs/tdla.md); available: spp, rtk, lio, lc"));
+  return RunTdla(in);
 }
 
 }  // namespace canyon::cli

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   canyon::cli::RegisterBenchGnssCommand(registry);
   canyon::cli::RegisterBenchEmbreeCommand(registry);
   canyon::cli::RegisterBenchLidarCommand(registry);
+  canyon::cli::RegisterBenchLioCommand(registry);
   canyon::cli::RegisterBenchRinexCommand(registry);
   canyon::cli::RegisterAllanCommand(registry);
   canyon::cli::RegisterEstimateCommand(registry);

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "core/dataset_meta.h"
 #include "core/geodesy.h"
 #include "core/imu/imu_csv.h"
 #include "core/rinex/rinex_nav.h"
@@ -65,6 +66,15 @@ nlohmann::json MetaJson(const config::SceneConfig& scene, const SimulateOptions&
   j["imu"] = {{"rate_hz", scene.sensors.imu.rate_hz}, {"model", scene.sensors.imu.model},
               {"enabled", scene.sensors.imu.enabled}};
   j["lidar"] = {{"enabled", scene.sensors.lidar.enabled && o.lidar}};
+  // The nominal extrinsic and a calibrated time offset of 0 s: what the estimator is told
+  // (core/dataset_meta.h); the simulated imperfections (docs/lidar.md) stay unknown to it.
+  LidarMeta lidar;
+  lidar.has_extrinsic = true;
+  lidar.R_lidar_to_body = scene.sensors.lidar.RLidarToBody();
+  lidar.p_lidar_in_body_m = scene.sensors.lidar.p_lidar_in_body_m;
+  lidar.has_time_offset = true;
+  lidar.time_offset_s = 0.0;
+  WriteLidarMeta(lidar, &j["lidar"]);
   j["seeds"] = {{"city", scene.seeds.city}, {"gnss", scene.seeds.gnss}, {"base", scene.seeds.base},
                 {"lidar", scene.seeds.lidar}, {"imu", scene.seeds.imu}};
   j["files"] = {{"rover_obs", "gnss/rover.obs"}, {"base_obs", "gnss/base.obs"},
@@ -73,13 +83,6 @@ nlohmann::json MetaJson(const config::SceneConfig& scene, const SimulateOptions&
                 {"rcv_clock", "truth/rcv_clock.csv"}, {"rcv_clock_base", "truth/rcv_clock_base.csv"},
                 {"imu", "imu.csv"}, {"imu_bias", "truth/imu_bias.csv"}, {"mesh", "scene/city.ply"}};
   return j;
-}
-
-Status WriteText(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  if (!out) return Failure("cannot write " + p.string());
-  out << text;
-  return out ? Status::Ok() : Status(Failure("write failed: " + p.string()));
 }
 
 }  // namespace
@@ -191,7 +194,7 @@ Result<SimulateSummary> RunSimulate(const SimulateOptions& o) {
     return s.error();
   }
   const nlohmann::json meta = MetaJson(cfg, o, *gnss, duration_s);
-  if (Status s = WriteText(staged->Path("meta.json"), meta.dump(2) + "\n"); !s.ok()) return s.error();
+  if (Status s = WriteFileAtomic(staged->Path("meta.json"), meta.dump(2) + "\n"); !s.ok()) return s.error();
   if (Status s = staged->Commit(); !s.ok()) return s.error();
   summary.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -97,13 +97,6 @@ Result<LocalFrame> ChooseOrigin(const GroundTruth* gt, const ObsData& rover, con
                  "rover epochs and no APPROX POSITION in the rover header");
 }
 
-Status WriteText(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  if (!out) return Failure("cannot write " + p.string());
-  out << text;
-  return out ? Status::Ok() : Status(Failure("write failed: " + p.string()));
-}
-
 }  // namespace
 
 Result<std::vector<double>> ParseNumberList(const std::string& text, size_t n,
@@ -318,7 +311,7 @@ Result<UrbanNavImportSummary> ImportUrbanNav(const UrbanNavImportOptions& o) {
   if (!truth.empty()) j["files"]["trajectory"] = "truth/trajectory.csv";
   if (has_imu) j["files"]["imu"] = "imu.csv";
   if (has_lidar) j["files"]["lidar"] = "lidar/";
-  if (Status s = WriteText(out->Path("meta.json"), j.dump(2) + "\n"); !s) return s.error();
+  if (Status s = WriteFileAtomic(out->Path("meta.json"), j.dump(2) + "\n"); !s) return s.error();
   if (Status s = out->Commit(); !s) return s.error();
   return sum;
 }

@@ -29,6 +29,22 @@ std::string StressKeyError(const GnssReceiverConfig& r) {
   return "";
 }
 
+// The first loop threshold out of order, as "key: message" ("" when all are fine).
+std::string ThresholdKeyError(const GnssReceiverConfig& r) {
+  if (!(r.code_tracking_cn0_dbhz >= 0.0)) return "code_tracking_cn0_dbhz: must be >= 0 dB-Hz";
+  if (!(r.code_acquisition_cn0_dbhz >= r.code_tracking_cn0_dbhz)) {
+    return "code_acquisition_cn0_dbhz: must be >= code_tracking_cn0_dbhz";
+  }
+  if (!(r.carrier_tracking_cn0_dbhz >= r.code_tracking_cn0_dbhz)) {
+    return "carrier_tracking_cn0_dbhz: must be >= code_tracking_cn0_dbhz";
+  }
+  if (!(r.carrier_acquisition_cn0_dbhz >= r.carrier_tracking_cn0_dbhz &&
+        r.carrier_acquisition_cn0_dbhz <= 60.0)) {
+    return "carrier_acquisition_cn0_dbhz: must be in [carrier_tracking_cn0_dbhz, 60] dB-Hz";
+  }
+  return "";
+}
+
 bool ReceiverValid(const GnssReceiverConfig& r, const std::string& prefix, std::string* why) {
   if (r.signals.empty()) {
     if (why) *why = prefix + ".signals must name at least one signal";
@@ -46,6 +62,10 @@ bool ReceiverValid(const GnssReceiverConfig& r, const std::string& prefix, std::
   }
   if (!(r.cn0_zenith_dbhz >= 10 && r.cn0_zenith_dbhz <= 70)) {
     if (why) *why = prefix + ".cn0_zenith_dbhz must be in [10, 70]";
+    return false;
+  }
+  if (const std::string key = ThresholdKeyError(r); !key.empty()) {
+    if (why) *why = prefix + "." + key;
     return false;
   }
   if (r.pcv_amplitude_m < 0 || r.slip_rate_per_min_at_threshold < 0 ||
@@ -69,6 +89,10 @@ Status ParseReceiver(YamlMap& node, GnssReceiverConfig* r) {
                    node.Read("slip_rate_per_min_at_threshold", &r->slip_rate_per_min_at_threshold),
                    node.Read("slip_rate_per_min_open_sky", &r->slip_rate_per_min_open_sky),
                    node.Read("slip_flag_probability", &r->slip_flag_probability),
+                   node.Read("carrier_acquisition_cn0_dbhz", &r->carrier_acquisition_cn0_dbhz),
+                   node.Read("carrier_tracking_cn0_dbhz", &r->carrier_tracking_cn0_dbhz),
+                   node.Read("code_acquisition_cn0_dbhz", &r->code_acquisition_cn0_dbhz),
+                   node.Read("code_tracking_cn0_dbhz", &r->code_tracking_cn0_dbhz),
                    node.Read("elevation_mask_deg", &r->elevation_mask_deg),
                    node.Read("slip_storm_start_s", &r->slip_storm_start_s),
                    node.Read("slip_storm_duration_s", &r->slip_storm_duration_s),
@@ -76,6 +100,10 @@ Status ParseReceiver(YamlMap& node, GnssReceiverConfig* r) {
                    node.Read("clock_jump_interval_s", &r->clock_jump_interval_s),
                    node.Read("clock_jump_s", &r->clock_jump_s)}) {
     if (!s.ok()) return s;
+  }
+  if (const std::string e = ThresholdKeyError(*r); !e.empty()) {
+    const size_t colon = e.find(':');
+    return node.ErrorAt(e.substr(0, colon), e.substr(colon + 2));
   }
   if (const std::string e = StressKeyError(*r); !e.empty()) {
     const size_t colon = e.find(':');

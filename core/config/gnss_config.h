@@ -28,6 +28,12 @@ struct GnssReceiverConfig {
   double slip_rate_per_min_at_threshold = 2.0;  // cycle slips near the tracking threshold
   double slip_rate_per_min_open_sky = 0.0;      // cycle slips at 40 dB-Hz and above
   double slip_flag_probability = 0.9;           // share of slips flagged in the RINEX LLI
+  // Loop thresholds (dB-Hz; sensors/gnss/lock_tracker.h, docs/physics.md "Receiver"): the
+  // carrier (PLL) locks above acquisition and holds down to tracking; the code (DLL) likewise.
+  double carrier_acquisition_cn0_dbhz = 28.0;
+  double carrier_tracking_cn0_dbhz = 22.0;
+  double code_acquisition_cn0_dbhz = 15.0;
+  double code_tracking_cn0_dbhz = 12.0;
   // Stress knobs (docs/stress.md), all off by default.
   double elevation_mask_deg = 0.0;  // satellites below are neither tracked nor in the truth
   // Cycle-slip storm: an extra slip rate (per minute per tracked signal, on top of the C/N0

@@ -38,6 +38,18 @@ LocalFeatureMap::LocalFeatureMap(LocalFeatureMap&&) noexcept = default;
 LocalFeatureMap& LocalFeatureMap::operator=(LocalFeatureMap&&) noexcept = default;
 
 void LocalFeatureMap::AddKeyframe(int64_t id, std::vector<Eigen::Vector3d> points_enu_m) {
+  Store(id, std::move(points_enu_m));
+  Rebuild();
+}
+
+void LocalFeatureMap::Update(int64_t add_id, std::vector<Eigen::Vector3d> points_enu_m,
+                             const std::vector<int64_t>& remove_ids) {
+  for (int64_t id : remove_ids) keyframes_.erase(id);
+  Store(add_id, std::move(points_enu_m));
+  Rebuild();
+}
+
+void LocalFeatureMap::Store(int64_t id, std::vector<Eigen::Vector3d> points_enu_m) {
   std::vector<Eigen::Vector3d> kept;
   kept.reserve(points_enu_m.size());
   for (const Eigen::Vector3d& p : points_enu_m) {
@@ -49,7 +61,6 @@ void LocalFeatureMap::AddKeyframe(int64_t id, std::vector<Eigen::Vector3d> point
     kept = std::move(down);
   }
   keyframes_[id] = std::move(kept);
-  Rebuild();
 }
 
 bool LocalFeatureMap::RemoveKeyframe(int64_t id) {

@@ -1,5 +1,5 @@
 // The local feature map: planar features of recent keyframes in ENU, a nanoflann k-d tree over
-// all of them (rebuilt on every AddKeyframe / RemoveKeyframe), and the plane correspondence of
+// all of them (rebuilt on every AddKeyframe / RemoveKeyframe / Update), and the plane correspondence of
 // a query point (the paper's Sec. III-C, eq. 21):
 //   - the k nearest map points within max_neighbour_distance_m,
 //   - least-squares plane (centroid + eigenvector of the smallest covariance eigenvalue),
@@ -56,6 +56,10 @@ class LocalFeatureMap {
   void AddKeyframe(int64_t id, std::vector<Eigen::Vector3d> points_enu_m);
   // False when `id` is not stored. Rebuilds the tree.
   bool RemoveKeyframe(int64_t id);
+  // Adds (or replaces) `add_id` and removes `remove_ids` (absent ids are ignored) with ONE
+  // rebuild of the tree: the sliding map of the LIO (a new keyframe in, the oldest out).
+  void Update(int64_t add_id, std::vector<Eigen::Vector3d> points_enu_m,
+              const std::vector<int64_t>& remove_ids);
   void Clear();
 
   size_t NumKeyframes() const { return keyframes_.size(); }
@@ -68,6 +72,7 @@ class LocalFeatureMap {
 
  private:
   struct Tree;
+  void Store(int64_t id, std::vector<Eigen::Vector3d> points_enu_m);  // no rebuild
   void Rebuild();
 
   LocalMapOptions options_;

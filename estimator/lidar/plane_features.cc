@@ -7,6 +7,7 @@
 #include <memory>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -35,23 +36,40 @@ bool PlaneFeatureOptions::IsValid(std::string* why) const {
 
 namespace {
 
+// Per ring: |p_k| and |p_{k+1} - p_k| once (each point's window reuses them 2w+1 times).
+struct RingNorms {
+  std::vector<double> range_m, step_m;
+};
+
+RingNorms NormsOf(const ScanCloud& cloud, const std::vector<int>& ring) {
+  RingNorms n;
+  const size_t m = ring.size();
+  n.range_m.resize(m);
+  n.step_m.assign(m, 0.0);
+  for (size_t k = 0; k < m; ++k) {
+    const Eigen::Vector3d& p = cloud.points[ring[k]].p_lidar_m;
+    n.range_m[k] = p.norm();
+    if (k + 1 < m) n.step_m[k] = (cloud.points[ring[k + 1]].p_lidar_m - p).norm();
+  }
+  return n;
+}
+
 // Smoothness of the point at position k of `ring` (indices into cloud.points); NaN when the
 // window leaves the ring or crosses a gap / range jump.
-double SmoothnessAt(const ScanCloud& cloud, const std::vector<int>& ring, int k,
-                    const PlaneFeatureOptions& o) {
+double SmoothnessAt(const ScanCloud& cloud, const std::vector<int>& ring, const RingNorms& norms,
+                    int k, const PlaneFeatureOptions& o) {
   const int w = o.curvature_half_window;
   const int m = static_cast<int>(ring.size());
   if (k < w || k + w >= m) return NAN;
   const Eigen::Vector3d& pi = cloud.points[ring[k]].p_lidar_m;
-  const double ri = pi.norm();
+  const double ri = norms.range_m[k];
   if (!(ri > 0.0)) return NAN;
   const double max_gap = o.max_neighbour_gap_ratio * ri;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int j = k - w; j <= k + w; ++j) {
-    const Eigen::Vector3d& pj = cloud.points[ring[j]].p_lidar_m;
-    if (j < k + w && (cloud.points[ring[j + 1]].p_lidar_m - pj).norm() > max_gap) return NAN;
-    if (std::abs(pj.norm() - ri) > max_gap) return NAN;
-    sum += pj - pi;
+    if (j < k + w && norms.step_m[j] > max_gap) return NAN;
+    if (std::abs(norms.range_m[j] - ri) > max_gap) return NAN;
+    sum += cloud.points[ring[j]].p_lidar_m - pi;
   }
   return sum.norm() / (2.0 * w * ri);  // LOAM eq. (1)
 }
@@ -92,7 +110,10 @@ std::vector<double> ComputeSmoothness(const ScanCloud& cloud, const PlaneFeature
   if (!cloud.has_ring) return c;
   const auto rings = IndicesByRing(cloud, false);
   for (const auto& ring : rings) {
-    for (int k = 0; k < static_cast<int>(ring.size()); ++k) c[ring[k]] = SmoothnessAt(cloud, ring, k, options);
+    const RingNorms norms = NormsOf(cloud, ring);
+    for (int k = 0; k < static_cast<int>(ring.size()); ++k) {
+      c[ring[k]] = SmoothnessAt(cloud, ring, norms, k, options);
+    }
   }
   return c;
 }
@@ -164,28 +185,32 @@ PlanarFeatures ExtractPlanarFeatures(const ScanCloud& cloud, const PlaneFeatureO
   };
 
   std::vector<int> candidates;
+  std::vector<std::pair<double, int>> order;
   for (int r = 0; r < num_rings; ++r) {
     const auto& ring = rings[r];
     const int m = static_cast<int>(ring.size());
     if (m < 2 * w + 1) continue;
     std::vector<double> c(m, NAN);
+    const RingNorms norms = NormsOf(cloud, ring);
     for (int k = w; k < m - w; ++k) {
-      const double range = cloud.points[ring[k]].p_lidar_m.norm();
+      const double range = norms.range_m[k];
       if (range < o.min_range_m || range > o.max_range_m) continue;
-      c[k] = SmoothnessAt(cloud, ring, k, o);
+      c[k] = SmoothnessAt(cloud, ring, norms, k, o);
     }
     std::vector<char> blocked(m, 0);
     const int usable = m - 2 * w;
     for (int s = 0; s < o.sectors_per_ring; ++s) {
       const int begin = w + usable * s / o.sectors_per_ring;
       const int end = w + usable * (s + 1) / o.sectors_per_ring;
-      std::vector<int> order;
+      // Ascending smoothness, ties in ring order: (c, k) pairs sort like a stable sort on c.
+      order.clear();
       for (int k = begin; k < end; ++k) {
-        if (std::isfinite(c[k]) && c[k] <= o.max_smoothness) order.push_back(k);
+        if (std::isfinite(c[k]) && c[k] <= o.max_smoothness) order.emplace_back(c[k], k);
       }
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c[a] < c[b]; });
+      std::sort(order.begin(), order.end());
       int picked = 0;
-      for (int k : order) {
+      for (const auto& entry : order) {
+        const int k = entry.second;
         if (picked >= o.max_per_sector) break;
         if (blocked[k]) continue;
         candidates.push_back(ring[k]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include <ceres/ceres.h>
 
@@ -20,9 +21,18 @@
 namespace canyon::lio {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Stage timings in CPU time of this thread (run.json): on a shared machine the wall clock also
+// counts the time other processes held the core.
+struct Clock {
+  using time_point = double;
+  static double now() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+  }
+};
 double Since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+  return Clock::now() - t0;
 }
 
 // Prior of the first keyframe: r = diag(1/sigma) [p - p0; 2 vec(q0^-1 q); sb - sb0].
@@ -138,6 +148,19 @@ KeyframeState LioEstimator::PredictFrom(const KeyframeState& from, const ImuPrei
 
 void LioEstimator::Initialize(const KeyframeState& init) { init_ = init; }
 
+namespace {
+WindowFrame ViewOf(int64_t id, KeyframeState* s) {
+  return WindowFrame{id, s->t, s->pose.data(), s->speed_bias.data()};
+}
+}  // namespace
+
+std::vector<WindowFrame> LioEstimator::WindowFrames(Frame* current) const {
+  std::vector<WindowFrame> v;
+  for (const auto& k : impl_->window) v.push_back(ViewOf(k->id, &k->state));
+  if (current != nullptr) v.push_back(ViewOf(current->id, &current->state));
+  return v;
+}
+
 void LioEstimator::SetInitialPrior(Frame* f) {
   auto* prior = new InitialPrior{f->state, {}};
   const double s[5] = {options_.init_position_sigma_m, options_.init_rotation_sigma_rad,
@@ -165,9 +188,10 @@ void LioEstimator::AddLidarFactors(Frame* f) {
     f->lidar_costs.emplace_back(lidar::CreatePointToPlaneCost(o, options_.extrinsic));
   }
   f->matches = static_cast<int>(obs.size());
+  if (extension_ != nullptr) extension_->OnLidarMatches(ViewOf(f->id, &f->state), obs);
 }
 
-void LioEstimator::Solve(Frame* current) {
+void LioEstimator::Solve(Frame* current, bool final_round) {
   ceres::Problem::Options po;
   po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -193,8 +217,14 @@ void LioEstimator::Solve(Frame* current) {
       problem.AddResidualBlock(c.get(), impl_->huber.get(), f->state.pose.data());
     }
   }
+  std::vector<WindowFrame> views;
+  if (extension_ != nullptr) {
+    views = WindowFrames(current);
+    extension_->AddToProblem(&problem, views);
+  }
   ceres::Solver::Options so;
-  so.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
+  so.linear_solver_type = options_.sparse_linear_solver ? ceres::SPARSE_NORMAL_CHOLESKY
+                                                        : ceres::DENSE_NORMAL_CHOLESKY;
   so.max_num_iterations = options_.solver_iterations;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
@@ -202,6 +232,7 @@ void LioEstimator::Solve(Frame* current) {
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
   for (Frame* f : frames) f->state.q_enu_body().normalize();
+  if (extension_ != nullptr) extension_->AfterSolve(&problem, views, final_round);
 }
 
 void LioEstimator::Repropagate(Frame* f, const KeyframeState& from) {
@@ -227,7 +258,12 @@ void LioEstimator::MarginalizeOldest() {
                      next->state.pose.data(), next->state.speed_bias.data()});
   }
   for (auto& c : old->lidar_costs) info->AddFactor(c.get(), impl_->huber.get(), {old->state.pose.data()});
-  if (!info->Marginalize({old->state.pose.data(), old->state.speed_bias.data()})) return;
+  std::vector<const double*> drop = {old->state.pose.data(), old->state.speed_bias.data()};
+  const WindowFrame old_view = ViewOf(old->id, &old->state);
+  if (extension_ != nullptr) extension_->Marginalize(old_view, info.get(), &drop);
+  const bool ok = info->Marginalize(drop);
+  if (extension_ != nullptr) extension_->OnMarginalized(old_view, ok);
+  if (!ok) return;
   impl_->prior_cost.reset(CreateMarginalizationPrior(info));
   impl_->prior_info = info;
   next->imu_cost.reset();
@@ -241,12 +277,13 @@ void LioEstimator::MakeKeyframe(std::unique_ptr<Frame> f) {
   std::vector<Eigen::Vector3d> enu;
   enu.reserve(f->map_features_lidar.size());
   for (const auto& p : f->map_features_lidar) enu.push_back(T * p);
-  impl_->map.AddKeyframe(f->id, std::move(enu));
   impl_->map_ids.push_back(f->id);
+  std::vector<int64_t> map_drop;
   while (static_cast<int>(impl_->map_ids.size()) > options_.map_keyframes) {
-    impl_->map.RemoveKeyframe(impl_->map_ids.front());
+    map_drop.push_back(impl_->map_ids.front());
     impl_->map_ids.pop_front();
   }
+  impl_->map.Update(f->id, std::move(enu), map_drop);  // one k-d tree rebuild
   f->map_features_lidar.clear();
   f->map_features_lidar.shrink_to_fit();
   stats_.map_s += Since(t0);
@@ -327,7 +364,16 @@ std::optional<LioFrame> LioEstimator::ProcessSweep(lidar::ScanCloud cloud) {
   out.time = t_end;
   out.features = static_cast<int>(n);
 
+  // The deskewed sweep for an extension's keyframe map (LiDAR frame).
+  auto sweep_points = [this, &deskewed](bool keyframe) {
+    std::vector<Eigen::Vector3d> pts;
+    if (extension_ == nullptr || !keyframe) return pts;
+    pts.reserve(deskewed.points.size());
+    for (const auto& p : deskewed.points) pts.push_back(p.p_lidar_m);
+    return pts;
+  };
   if (impl_->window.empty()) {  // the first frame: the initial pose, propagated to t_end
+    if (extension_ != nullptr) extension_->EndFrame(ViewOf(f->id, &f->state), true, sweep_points(true));
     SetInitialPrior(f.get());
     out.state = f->state;
     out.keyframe = true;
@@ -337,6 +383,7 @@ std::optional<LioFrame> LioEstimator::ProcessSweep(lidar::ScanCloud cloud) {
 
   f->pre = pre;
   f->imu_cost.reset(CreateImuFactor(pre, g_enu_));
+  if (extension_ != nullptr) extension_->BeginFrame(WindowFrames(nullptr), ViewOf(f->id, &f->state));
   for (int round = 0; round < options_.registration_rounds; ++round) {
     t0 = Clock::now();
     AddLidarFactors(f.get());
@@ -346,7 +393,7 @@ std::optional<LioFrame> LioEstimator::ProcessSweep(lidar::ScanCloud cloud) {
       if (round == 0) ++stats_.imu_only_frames;
     }
     t0 = Clock::now();
-    Solve(f.get());
+    Solve(f.get(), f->lidar_costs.empty() || round + 1 == options_.registration_rounds);
     stats_.optimisation_s += Since(t0);
     if (f->lidar_costs.empty()) break;
   }
@@ -365,6 +412,7 @@ std::optional<LioFrame> LioEstimator::ProcessSweep(lidar::ScanCloud cloud) {
   const bool key = moved >= options_.keyframe_translation_m ||
                    turned >= options_.keyframe_rotation_deg ||
                    (f->state.t - last.t) >= options_.keyframe_interval_s;
+  if (extension_ != nullptr) extension_->EndFrame(ViewOf(f->id, &f->state), key, sweep_points(key));
   if (key) {
     out.keyframe = true;
     MakeKeyframe(std::move(f));

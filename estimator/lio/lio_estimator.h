@@ -20,6 +20,7 @@
 #include "estimator/lidar/scan_cloud.h"
 #include "estimator/lio/keyframe_state.h"
 #include "estimator/lio/lio_options.h"
+#include "estimator/lio/window_extension.h"
 
 namespace canyon::lio {
 
@@ -63,13 +64,17 @@ class LioEstimator {
 
   const LioStats& stats() const { return stats_; }
 
+  // Tightly coupled factors in the same window (window_extension.h); not owned, nullptr = off.
+  void SetExtension(WindowExtension* extension) { extension_ = extension; }
+
  private:
   struct Frame;
   std::shared_ptr<ImuPreintegration> Preintegrate(const KeyframeState& from, GpsTime t1) const;
   KeyframeState PredictFrom(const KeyframeState& from, const ImuPreintegration& pre,
                             GpsTime t1) const;
   void AddLidarFactors(Frame* f);
-  void Solve(Frame* current);
+  void Solve(Frame* current, bool final_round = true);
+  std::vector<WindowFrame> WindowFrames(Frame* current) const;
   void Repropagate(Frame* f, const KeyframeState& from);
   void MakeKeyframe(std::unique_ptr<Frame> f);
   void MarginalizeOldest();
@@ -83,6 +88,7 @@ class LioEstimator {
   int64_t last_sweep_start_ns_ = INT64_MIN;
   int64_t next_id_ = 0;
   LioStats stats_;
+  WindowExtension* extension_ = nullptr;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -27,7 +27,18 @@ struct LioOptions {
   int registration_rounds = 2;              // correspondence searches per sweep
   int min_matches = 30;                     // fewer: the sweep only propagates the IMU
   int solver_iterations = 6;                // Ceres iterations per round
-  lidar::PlaneFeatureOptions features;
+  // Ceres linear solver of the window: sparse normal Cholesky (the window Jacobian is block
+  // sparse: a frame's point-to-plane rows touch only its own pose columns) or dense normal
+  // Cholesky (forms the dense Jacobian: ~5x slower at 10 keyframes x 300 matches).
+  bool sparse_linear_solver = true;
+  // Planar features: 20 per ring sector (not the extractor's 40): fewer candidates to test for
+  // planarity, most of which the 1500-feature map budget dropped anyway (docs/lio.md, measured
+  // on urban_canyon_1; 15 let the box-room test drift 0.19 m in height, 20 keeps it at 2 cm).
+  lidar::PlaneFeatureOptions features = [] {
+    lidar::PlaneFeatureOptions f;
+    f.max_per_sector = 20;
+    return f;
+  }();
   lidar::LocalMapOptions map;
   lidar::LidarExtrinsic extrinsic;
   // IMU.

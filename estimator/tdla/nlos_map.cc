@@ -100,8 +100,13 @@ bool NlosMap::IsBlocked(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vec
   std::vector<double> d2(k);
   const double r2 = options_.radius_m * options_.radius_m;
   for (double s = options_.start_distance_m; s <= options_.max_distance_m; s += options_.step_m) {
-    const Eigen::Vector3d q = p_antenna_enu_m + s * u;
-    if (q.z() > max_up_m_ + options_.radius_m) break;
+    Eigen::Vector3d q = p_antenna_enu_m + s * u;
+    if (q.z() > max_up_m_ + options_.radius_m) {
+      if (!options_.extend_walls_upward) break;
+      // Test at the top of the map: a wall seen up to there is taken to continue upwards.
+      q.z() = max_up_m_;
+      if (q.z() < p_antenna_enu_m.z() + options_.wall_min_height_m) break;
+    }
     const size_t found = tree_->index->knnSearch(q.data(), k, idx.data(), d2.data());
     if (found == k && d2[k - 1] <= r2) return true;
   }

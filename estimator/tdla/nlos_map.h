@@ -42,6 +42,8 @@ class NlosMap {
   void UpdatePoses(const std::map<int64_t, MapPose>& poses);
 
   size_t NumKeyframes() const { return keyframes_.size(); }
+  // Id of the oldest held keyframe (INT64_MIN when empty).
+  int64_t FirstId() const { return keyframes_.empty() ? INT64_MIN : keyframes_.begin()->first; }
   size_t NumPoints() const;
 
   // True when the line of sight from p_antenna along u (unit, ENU) is blocked by the map.

@@ -40,6 +40,12 @@ struct NlosMapOptions {
   double start_distance_m = 1.5; // skip the vehicle's own points near the antenna
   double min_elevation_deg = 0.0;  // satellites below are not tested (left to the mask)
   double voxel_size_m = 0.3;     // per-keyframe voxel downsampling of the map (0 = off)
+  // Our addition (not in the paper): above the highest map point the ray is tested at that
+  // height, i.e. walls seen up to the top of the map are taken to continue upwards (the
+  // LiDAR's upper field of view, +10.7 deg on an HDL-32E, rarely sees a facade's top); only
+  // map points at least wall_min_height_m above the antenna count for it.
+  bool extend_walls_upward = false;
+  double wall_min_height_m = 1.0;
   bool IsValid(std::string* why) const;
 };
 

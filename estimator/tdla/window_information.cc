@@ -28,11 +28,22 @@ Result<WindowInformation> ComputeInformation(
     return Failure("evaluating the window's Jacobian failed");
   }
   if (J.num_cols != offset) return Failure("Jacobian columns do not match the blocks");
-  Eigen::MatrixXd Jd = Eigen::MatrixXd::Zero(J.num_rows, J.num_cols);
+  // H = sum over rows of j_r^T j_r, accumulated from the sparse rows (a window row touches
+  // at most a few blocks, so this is far cheaper than the dense product).
+  out.H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
   for (int r = 0; r < J.num_rows; ++r) {
-    for (int k = J.rows[r]; k < J.rows[r + 1]; ++k) Jd(r, J.cols[k]) = J.values[k];
+    for (int a = J.rows[r]; a < J.rows[r + 1]; ++a) {
+      const double va = J.values[a];
+      if (va == 0.0) continue;
+      for (int b = a; b < J.rows[r + 1]; ++b) out.H(J.cols[a], J.cols[b]) += va * J.values[b];
+    }
   }
-  out.H = Jd.transpose() * Jd;
+  for (int c = 0; c < J.num_cols; ++c) {
+    for (int d = c + 1; d < J.num_cols; ++d) {
+      const double v = out.H(c, d) + out.H(d, c);
+      out.H(c, d) = out.H(d, c) = v;
+    }
+  }
   return out;
 }
 

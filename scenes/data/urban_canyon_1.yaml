@@ -37,7 +37,9 @@ city:
 sensors:
   # Imperfections the estimators do not know (docs/physics.md): antenna phase-centre offset
   # and variation, a 1 us time-tag offset, a few-cm survey error of the base coordinate.
-  gnss: {rate_hz: 10.0, model: ublox_m8t, lever_arm_body_m: [0.0, 0.86, -0.31],
+  # cn0_zenith_dbhz: the line-of-sight C/N0 level of UrbanNav's vehicle M8T, measured on the
+  # real 2021 TST file (90th percentile 37-42 dB-Hz at 60-80 deg elevation; docs/physics.md).
+  gnss: {rate_hz: 10.0, model: ublox_m8t, cn0_zenith_dbhz: 40.0, lever_arm_body_m: [0.0, 0.86, -0.31],
          pco_body_m: [0.003, -0.002, 0.045], pcv_amplitude_m: 0.005, time_tag_offset_s: 1.0e-6}
   base: {rate_hz: 10.0, p_antenna_enu_m: [3000.0, 1500.0, 15.0],
          survey_error_enu_m: [0.012, -0.008, 0.02]}

@@ -94,8 +94,9 @@ ObsEpoch GnssReceiverSim::Step(GpsTime t_tag, double dt_s, const AntennaMotion& 
       row.sat_clock_s = sat_clock;
       row.group_delay_s = tgd;
 
-      const bool code_ok = resp.receivable && cn0 >= p_.lock.tracking_cn0_dbhz;
-      row.tracked = code_ok && lock.tracked;
+      const bool code_ok = lock.code_tracked;
+      row.tracked = code_ok;
+      row.carrier = code_ok && lock.tracked;
       if (code_ok) {
         SignalObservation o;
         o.signal = sig_cfg;

@@ -65,7 +65,9 @@ struct GnssTruthRow {
   double excess_delay_m = 0, code_mp_m = 0, phase_mp_m = 0;
   double cn0_dbhz = 0, el_deg = 0, az_deg = 0;
   int64_t ambiguity = 0;
-  bool slip = false, tracked = false;
+  bool slip = false;
+  bool tracked = false;  // the code loop tracks: pseudorange and Doppler are output
+  bool carrier = false;  // the carrier loop is locked too: carrier phase is output
   // Components for closed-form checks.
   double range_m = 0, range_rate_mps = 0, iono_m = 0, tropo_m = 0;
   double rcv_clock_s = 0, sat_clock_s = 0, group_delay_s = 0;

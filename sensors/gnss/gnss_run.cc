@@ -23,6 +23,9 @@ std::string DataRoot(const std::string& base_dir) {
     const fs::path p = fs::path(base_dir) / ".." / ".." / ".." / "shared" / "data";
     if (fs::exists(p, ec)) return fs::weakly_canonical(p, ec).string();
   }
+  // The default: ../shared/data resolved against the source tree (not the working folder).
+  const fs::path beside_source = fs::path(kSourceDir) / ".." / "shared" / "data";
+  if (fs::exists(beside_source, ec)) return beside_source.lexically_normal().string();
   return (fs::current_path(ec) / ".." / "shared" / "data").lexically_normal().string();
 }
 
@@ -127,6 +130,10 @@ Result<ReceiverParams> MakeReceiverParams(const config::GnssReceiverConfig& c) {
   p.lock.slip_rate_per_min_at_threshold = c.slip_rate_per_min_at_threshold;
   p.lock.slip_rate_per_min_at_40dbhz = c.slip_rate_per_min_open_sky;
   p.lock.slip_flag_probability = c.slip_flag_probability;
+  p.lock.acquisition_cn0_dbhz = c.carrier_acquisition_cn0_dbhz;
+  p.lock.tracking_cn0_dbhz = c.carrier_tracking_cn0_dbhz;
+  p.lock.code_acquisition_cn0_dbhz = c.code_acquisition_cn0_dbhz;
+  p.lock.code_tracking_cn0_dbhz = c.code_tracking_cn0_dbhz;
   p.horizon_mask_deg = c.elevation_mask_deg;
   p.slip_storm.start_s = c.slip_storm_start_s;
   p.slip_storm.duration_s = c.slip_storm_duration_s;

@@ -3,7 +3,8 @@
 //   week, tow (epoch tag, GPST s), sat (G05), signal (RINEX code 1C), class (los | multipath |
 //   nlos | foliage | blocked), excess_delay_m, code_mp_m, phase_mp_m, cn0_dbhz, el_deg, az_deg,
 //   ambiguity (true integer of this receiver's current lock, cycles), slip (0/1: a cycle slip
-//   happened since the previous epoch), tracked (0/1: carrier phase output).
+//   happened since the previous epoch), tracked (0/1: the receiver
+//   outputs the signal, i.e. its code loop tracks), carrier (0/1: carrier phase output too).
 #pragma once
 
 #include <string>

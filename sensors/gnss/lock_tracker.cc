@@ -4,6 +4,10 @@
 #include <cmath>
 
 namespace canyon::sensors {
+namespace {
+// The trackable times are sums of epoch intervals (ten 0.1 s steps sum to 0.9999999999999999).
+constexpr double kTimeSlackS = 1e-9;
+}  // namespace
 
 LockTracker::LockTracker(const LockParams& p, uint64_t seed, const char* stream_name)
     : p_(p), rng_(seed, stream_name) {}
@@ -12,18 +16,33 @@ LockUpdate LockTracker::Update(const SatId& sat, const Signal& sig, double dt, b
                                double cn0) {
   LockState& s = states_[{sat, sig}];
   LockUpdate u;
-  const bool trackable = receivable && cn0 >= p_.tracking_cn0_dbhz;
+  // Code loop: hysteresis between its acquisition and tracking thresholds.
+  if (s.code_locked && !(receivable && cn0 >= p_.code_tracking_cn0_dbhz)) {
+    s.code_locked = false;
+    s.code_trackable_for_s = 0;
+  }
+  if (!s.code_locked) {
+    const bool acquirable = receivable && cn0 >= p_.code_acquisition_cn0_dbhz;
+    s.code_trackable_for_s = acquirable ? s.code_trackable_for_s + dt : 0.0;
+    if (s.code_trackable_for_s >= p_.reacquisition_s - kTimeSlackS || (dt == 0 && acquirable)) {
+      s.code_locked = true;
+    }
+  }
+  u.code_tracked = s.code_locked;
+  // Carrier loop: only while the code is tracked.
+  const bool trackable = s.code_locked && receivable && cn0 >= p_.tracking_cn0_dbhz;
   if (s.locked && !trackable) {
     s.locked = false;
     s.trackable_for_s = 0;
   }
   if (!s.locked) {
-    if (receivable && cn0 >= p_.acquisition_cn0_dbhz) {
+    if (s.code_locked && receivable && cn0 >= p_.acquisition_cn0_dbhz) {
       s.trackable_for_s += dt;
     } else {
       s.trackable_for_s = 0;
     }
-    if (s.trackable_for_s >= p_.reacquisition_s || (dt == 0 && receivable && cn0 >= p_.acquisition_cn0_dbhz)) {
+    if (s.trackable_for_s >= p_.reacquisition_s - kTimeSlackS ||
+        (dt == 0 && s.code_locked && receivable && cn0 >= p_.acquisition_cn0_dbhz)) {
       s.locked = true;
       s.locked_for_s = 0;
       s.ambiguity_cycles = rng_.UniformInt(-p_.ambiguity_range, p_.ambiguity_range);

@@ -22,8 +22,13 @@ bool ReceiverParams::IsValid(std::string* why) const {
     *why = "cn0_zenith_dbhz must be in [10, 70]";
     return false;
   }
-  if (lock.tracking_cn0_dbhz > lock.acquisition_cn0_dbhz) {
+  if (lock.tracking_cn0_dbhz > lock.acquisition_cn0_dbhz ||
+      lock.code_tracking_cn0_dbhz > lock.code_acquisition_cn0_dbhz) {
     *why = "tracking threshold above acquisition threshold";
+    return false;
+  }
+  if (lock.code_tracking_cn0_dbhz > lock.tracking_cn0_dbhz) {
+    *why = "code tracking threshold above the carrier tracking threshold";
     return false;
   }
   return true;

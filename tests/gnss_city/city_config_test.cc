@@ -40,5 +40,27 @@ TEST(GnssCityConfig, BadValuesNameTheKey) {
   EXPECT_NE(unknown.error().ToString().find("reflektions"), std::string::npos);
 }
 
+TEST(GnssReceiverConfig, LoopThresholdsDefaultReadAndOutOfOrderNameTheKey) {
+  const GnssReceiverConfig d;
+  EXPECT_EQ(d.code_tracking_cn0_dbhz, 12.0);
+  EXPECT_EQ(d.code_acquisition_cn0_dbhz, 15.0);
+  EXPECT_EQ(d.carrier_tracking_cn0_dbhz, 22.0);
+  EXPECT_EQ(d.carrier_acquisition_cn0_dbhz, 28.0);
+  const std::string head = "name: t\ncity: {layout: none}\nsensors:\n  gnss: {ephemeris: synthetic, ";
+  auto ok = ParseSceneConfigString(head + "code_tracking_cn0_dbhz: 10, carrier_tracking_cn0_dbhz: 25}\n",
+                                   "t.yaml", "");
+  ASSERT_TRUE(ok.ok()) << ok.error().ToString();
+  EXPECT_EQ(ok->sensors.gnss.receiver.code_tracking_cn0_dbhz, 10.0);
+  EXPECT_EQ(ok->sensors.gnss.receiver.carrier_tracking_cn0_dbhz, 25.0);
+  for (const auto& [yaml, key] :
+       {std::pair<std::string, std::string>{"code_acquisition_cn0_dbhz: 11}", "code_acquisition_cn0_dbhz"},
+        {"carrier_tracking_cn0_dbhz: 11}", "carrier_tracking_cn0_dbhz"},
+        {"carrier_acquisition_cn0_dbhz: 20}", "carrier_acquisition_cn0_dbhz"}}) {
+    auto bad = ParseSceneConfigString(head + yaml + "\n", "t.yaml", "");
+    ASSERT_FALSE(bad.ok()) << yaml;
+    EXPECT_NE(bad.error().ToString().find(key), std::string::npos) << bad.error().ToString();
+  }
+}
+
 }  // namespace
 }  // namespace canyon::config

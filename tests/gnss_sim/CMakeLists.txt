@@ -1,5 +1,6 @@
 canyon_test(gnss_sim_test
   SOURCES gnss_receiver_sim_test.cc signal_paths_test.cc glonass_sim_test.cc multi_frequency_test.cc
+          lock_tracker_test.cc
   DEPS canyon_sensors
 )
 canyon_test(gnss_peer_test

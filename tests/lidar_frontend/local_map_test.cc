@@ -126,5 +126,39 @@ TEST(LocalFeatureMap, AddRemoveKeyframes) {
   EXPECT_EQ(moved.NumPoints(), 0u);
 }
 
+// Update (add the newest, drop the oldest, one rebuild) leaves the same map as AddKeyframe then
+// RemoveKeyframe: same ids, points and plane matches.
+TEST(LocalFeatureMap, UpdateEqualsAddThenRemove) {
+  const auto a = SamplePlane(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(), 2.0, 0.2);
+  const auto b = SamplePlane(Eigen::Vector3d::UnitX(), Eigen::Vector3d(50, 0, 0), 2.0, 0.2);
+  const auto c = SamplePlane(Eigen::Vector3d(0, 1, 1).normalized(), Eigen::Vector3d(0, 30, 0), 2.0, 0.2);
+  LocalFeatureMap one, two;
+  for (LocalFeatureMap* m : {&one, &two}) {
+    m->AddKeyframe(1, a);
+    m->AddKeyframe(2, b);
+  }
+  one.AddKeyframe(3, c);
+  one.RemoveKeyframe(1);
+  two.Update(3, c, {1, 99});  // an absent id is ignored
+  EXPECT_EQ(one.KeyframeIds(), two.KeyframeIds());
+  EXPECT_EQ(two.KeyframeIds(), (std::vector<int64_t>{2, 3}));
+  EXPECT_EQ(one.NumPoints(), two.NumPoints());
+  EXPECT_EQ(two.NumPoints(), b.size() + c.size());
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.1, 0.1, 0.1), Eigen::Vector3d(50.1, 0.3, -0.2),
+                                   Eigen::Vector3d(0.2, 30.1, 0.05)}) {
+    PlaneMatch m1, m2;
+    const bool f1 = one.FindPlane(q, &m1), f2 = two.FindPlane(q, &m2);
+    EXPECT_EQ(f1, f2);
+    if (f1 && f2) {
+      EXPECT_EQ(m1.n_enu, m2.n_enu);
+      EXPECT_EQ(m1.distance_m, m2.distance_m);
+    }
+  }
+  PlaneMatch m;
+  EXPECT_FALSE(two.FindPlane(Eigen::Vector3d(0.1, 0.1, 0.1), &m));  // keyframe 1 is gone
+  EXPECT_TRUE(two.FindPlane(Eigen::Vector3d(0.2, 30.1, 0.05), &m));
+  EXPECT_NEAR(std::abs(m.n_enu.dot(Eigen::Vector3d(0, 1, 1).normalized())), 1.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace canyon::lidar

@@ -3,7 +3,6 @@
 // DD integers recovered; a cycle slip (LLI) re-fixed with the new integer.
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <set>
 
@@ -213,7 +212,7 @@ class RtkNlos : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto dir = test::DataPath("real/rtklib_gsi_0759_3040");
-    if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no GSI data under " << dir;
+    CANYON_REQUIRE_DATA(dir);
     auto nav = ReadRinexNav((dir / "07590920.05n").string());
     ASSERT_TRUE(nav.ok());
     eph_ = EphemerisStore(*nav);

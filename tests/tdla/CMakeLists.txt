@@ -13,3 +13,16 @@ canyon_test(tdla_evaluate_test
   SOURCES evaluate_tdla_test.cc
   DEPS canyon_core
 )
+canyon_test(tdla_pipeline_test
+  SOURCES tdla_pipeline_test.cc
+  DEPS canyon_estimator canyon_core
+  TIMEOUT 600
+)
+add_dependencies(tdla_pipeline_test canyon)
+canyon_test(tdla_validation_test
+  SOURCES tdla_validation_test.cc
+  DEPS canyon_core
+  LABELS validation
+  TIMEOUT 14400
+)
+add_dependencies(tdla_validation_test canyon)

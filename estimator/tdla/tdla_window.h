@@ -1,0 +1,128 @@
+// The tightly coupled 3DLA GNSS-RTK window (the paper's Sec. III, docs/tdla.md): a
+// lio::WindowExtension that puts, into the LIO's one Ceres problem,
+//   - per GNSS epoch (attached to the frame whose time it precedes, interpolated between the
+//     newest keyframe and that frame, eq. 14): DD code and DD carrier factors with the lever
+//     arm, one DD ambiguity block per carrier pair (cycles), Doppler factors with one clock
+//     drift block;
+//   - the constant-ambiguity factor (15) from each DD ambiguity to the same pair's block of the
+//     previous kept epoch, unless LLI or the triple difference (16-17) on the IMU-predicted
+//     state flags a slip on either satellite;
+//   - 200 randomly selected virtual satellites (point-to-plane on the frame's LiDAR
+//     correspondences) per frame with the balancing weight (vs_balance.h);
+// and hands all of them to the marginalisation with the oldest keyframe. Before the factors,
+// satellites whose line of sight the sliding-window point-cloud map blocks are excluded (NLOS,
+// nlos_map.h). After the frame's last solve: float ambiguities and their covariance from the
+// window's information matrix, LAMBDA + ratio test, the fixed solution and ADOP with and
+// without the VS (window_ambiguity.h). Keyframes enter the global pose graph with the fixed or
+// float antenna as a prior; with the corrected map its poses re-place the NLOS map.
+// Ceres stays in tdla_window.cc.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/ephemeris/ephemeris_store.h"
+#include "core/geodesy.h"
+#include "core/observation.h"
+#include "estimator/lambda/lambda.h"
+#include "estimator/lidar/lidar_extrinsic.h"
+#include "estimator/lio/window_extension.h"
+#include "estimator/rtk/rtk_solution.h"
+#include "estimator/tdla/tdla_options.h"
+
+namespace canyon::tdla {
+
+struct TdlaWindowOptions {
+  TdlaWeightOptions weights;
+  VsOptions vs;
+  NlosMapOptions nlos;
+  TdSlipOptions slips;
+  PoseGraphOptions graph;
+  bool nlos_exclusion = true;        // 3dla-ne; false: 3dla, 3dla-cl
+  bool corrected_map = true;         // --nlos-map corrected (pose graph) | drifted
+  bool lidar_slip_detection = true;  // false: 3dla-cl (LLI only)
+  bool use_doppler = true;
+  double elevation_mask_deg = 15.0;
+  double max_code_innovation_m = 30.0;  // DD code at the prediction beyond this: dropped
+  double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
+  int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
+  double ratio_threshold = 3.0;
+  double max_fixed_phase_residual_cycles = 0.25;
+  double max_phase_residual_m = 0.03;   // post-fit DD carrier above: outlier (NLOS / slip)
+  double carrier_suspect_s = 1.0;       // an outlier's satellite loses its carrier this long
+  int nlos_map_batch_keyframes = 5;     // keyframes added to the NLOS map together  // a fix whose DD carrier residuals exceed: rejected
+  int graph_window_nodes = 100;         // pose graph: newest nodes optimised per keyframe
+  bool IsValid(std::string* why) const;
+};
+
+// A rover epoch and the base epoch paired with it (nullptr: none within the age limit).
+struct GnssEpochInput {
+  const ObsEpoch* rover = nullptr;
+  const ObsEpoch* base = nullptr;
+};
+
+// What a processed frame gives (one per frame, at the frame time).
+struct TdlaFrameOutput {
+  GpsTime time;
+  int64_t frame_id = -1;
+  bool keyframe = false;
+  RtkQuality quality = RtkQuality::kSingle;  // kFix, kFloat, kSingle (= no GNSS in the window)
+  Eigen::Vector3d p_antenna_enu_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_enu_m = Eigen::Vector3d::Zero();
+  int num_sats = 0;           // satellites in DD carrier factors of the frame's epoch
+  int num_nlos = 0;           // excluded as NLOS
+  int num_ambiguities = 0;
+  int num_slips = 0;          // LLI + TD
+  int num_td_slips = 0;
+  double ratio = 0.0, adop_cycles = 0.0, adop_no_vs_cycles = 0.0;
+  bool has_gnss = false;      // an epoch attached to this frame
+  std::vector<RtkSatRecord> sats;
+};
+
+struct TdlaStats {
+  int epochs = 0, epochs_attached = 0, epochs_without_base = 0, epochs_few_sats = 0;
+  int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
+      lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0;
+  double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
+};
+
+class TdlaWindow : public lio::WindowExtension {
+ public:
+  TdlaWindow(const TdlaWindowOptions& options, const LocalFrame& frame,
+             const Eigen::Vector3d& lever_arm_body_m, const lidar::LidarExtrinsic& extrinsic,
+             std::vector<GnssEpochInput> epochs, const EphemerisStore* eph,
+             const ObsHeader& rover_header, const ObsHeader& base_header,
+             const Eigen::Vector3d& p_base_ecef_m,
+             std::vector<std::pair<GpsTime, Eigen::Vector3d>> gyro_radps);
+  ~TdlaWindow() override;
+
+  void BeginFrame(const std::vector<lio::WindowFrame>& window,
+                  const lio::WindowFrame& current) override;
+  void OnLidarMatches(const lio::WindowFrame& current,
+                      const std::vector<lidar::PointToPlaneObservation>& obs) override;
+  void AddToProblem(ceres::Problem* problem, const std::vector<lio::WindowFrame>& frames) override;
+  void AfterSolve(ceres::Problem* problem, const std::vector<lio::WindowFrame>& frames,
+                  bool final_round) override;
+  void EndFrame(const lio::WindowFrame& current, bool keyframe,
+                const std::vector<Eigen::Vector3d>& points_lidar) override;
+  void Marginalize(const lio::WindowFrame& oldest, lio::MarginalizationInfo* info,
+                   std::vector<const double*>* drop) override;
+  void OnMarginalized(const lio::WindowFrame& oldest, bool ok) override;
+
+  // Outputs of the frames processed since the last call (moved out).
+  std::vector<TdlaFrameOutput> TakeOutputs();
+  const TdlaStats& stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  TdlaStats stats_;
+};
+
+}  // namespace canyon::tdla

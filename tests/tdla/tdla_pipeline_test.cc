@@ -1,0 +1,144 @@
+// The tightly coupled 3DLA pipeline (estimator/tdla/tdla_run.h) end to end on a short
+// simulated urban_canyon_1 dataset (made here with `canyon simulate`, 6 s), judged against
+// the simulator's truth; and the same run with GNSS faults written into the rover RINEX
+// (outage, epochs with 1 and 2 satellites).
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/evaluation/evaluate.h"
+#include "core/rinex/rinex_obs.h"
+#include "core/solution/pos_file.h"
+#include "estimator/tdla/tdla_run.h"
+#include "tests/util/run_command.h"
+#include "tests/util/test_data.h"
+
+namespace canyon::tdla {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("canyon_tdla_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+// A 6 s urban_canyon_1 dataset (GNSS 10 Hz, LiDAR 10 Hz, IMU 100 Hz).
+fs::path SimulateShort(const fs::path& dir) {
+  const test::CommandResult r = test::RunCanyon(
+      "simulate " + (test::SourceRoot() / "scenes/data/urban_canyon_1.yaml").string() +
+      " --duration 6 -o " +
+      dir.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  return dir;
+}
+
+Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
+  EvaluateRequest req;
+  req.solution_pos = out / "solution.pos";
+  req.satellites_csv = out / "satellites.csv";
+  req.epochs_csv = out / "tdla_epochs.csv";
+  req.truth = dataset;
+  auto ev = Evaluate(req);
+  EXPECT_TRUE(ev.ok()) << (ev.ok() ? "" : ev.error().ToString());
+  return ev.ok() ? ev->metrics : Metrics{};
+}
+
+TEST(TdlaPipeline, ThreeDlaNeTracksTruthWithoutWrongFixes) {
+  const fs::path data = SimulateShort(TempDir("data"));
+  const fs::path out = TempDir("out");
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  req.out = out.string();
+  auto run = RunTdlaOnDataset(req);
+  ASSERT_TRUE(run.ok()) << run.error().ToString();
+  // One output per processed sweep (60 sweeps; the first makes the first keyframe).
+  EXPECT_GE(run->frames, 55);
+  EXPECT_EQ(run->fixed + run->float_ + run->no_gnss, run->frames);
+  EXPECT_GE(run->float_ + run->fixed, run->frames - 2);  // GNSS in every frame but the first
+  const Metrics m = EvaluateRun(out, data);
+  // The antenna against the truth: the start is known to centimetres and 6 s of LIO + GNSS
+  // keep it there (LIO alone drifts ~2 cm/s here).
+  EXPECT_LT(m.err3d.mean, 0.25);
+  EXPECT_LT(m.err3d.max, 0.5);
+  EXPECT_EQ(m.wrong_fixed_epochs, 0);
+  EXPECT_TRUE(fs::exists(out / "tdla_epochs.csv"));
+  EXPECT_TRUE(fs::exists(out / "run.json"));
+  fs::remove_all(data);
+  fs::remove_all(out);
+}
+
+TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
+  const fs::path data = SimulateShort(TempDir("fdata"));
+  // Rover RINEX with faults: epochs 15..29 without satellites, 30..39 with 2, 40..44 with 1.
+  auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
+  ASSERT_TRUE(rover.ok()) << rover.error().ToString();
+  std::map<double, int> kept;  // tow -> satellites kept
+  for (size_t k = 0; k < rover->epochs.size(); ++k) {
+    auto& sats = rover->epochs[k].sats;
+    if (k >= 15 && k < 30) sats.clear();
+    else if (k >= 30 && k < 40 && sats.size() > 2) sats.resize(2);
+    else if (k >= 40 && k < 45 && sats.size() > 1) sats.resize(1);
+    kept[std::round(rover->epochs[k].time.tow_s() * 10) / 10] = static_cast<int>(sats.size());
+  }
+  const fs::path faulty = data / "gnss" / "rover_faults.obs";
+  ASSERT_TRUE(WriteRinexObs304(*rover, faulty.string()).ok());
+  const fs::path out = TempDir("fout");
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  req.rover = faulty.string();
+  req.out = out.string();
+  auto run = RunTdlaOnDataset(req);
+  ASSERT_TRUE(run.ok()) << run.error().ToString();
+  EXPECT_GE(run->frames, 55);
+  auto pos = ReadPosFile(out / "solution.pos");
+  ASSERT_TRUE(pos.ok());
+  int outage_frames = 0;
+  for (const PosRecord& p : pos->records) {
+    auto it = kept.find(std::round(p.time.tow_s() * 10) / 10);
+    if (it == kept.end() || it->second > 2) continue;
+    ++outage_frames;
+    // No DD carrier with fewer than 3 satellites: marked as without GNSS, never fixed.
+    EXPECT_EQ(p.quality, 5) << "tow " << p.time.tow_s() << " sats " << it->second;
+  }
+  EXPECT_GE(outage_frames, 25);
+  const Metrics m = EvaluateRun(out, data);
+  EXPECT_LT(m.err3d.max, 0.5);  // the LIO carries the outage
+  fs::remove_all(data);
+  fs::remove_all(out);
+}
+
+TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
+  TdlaWindowOptions o;
+  EXPECT_TRUE(ApplyTdlaMethod("3dla", &o));
+  EXPECT_FALSE(o.nlos_exclusion);
+  EXPECT_TRUE(o.lidar_slip_detection);
+  EXPECT_TRUE(ApplyTdlaMethod("3dla-cl", &o));
+  EXPECT_TRUE(o.nlos_exclusion);
+  EXPECT_FALSE(o.lidar_slip_detection);
+  EXPECT_TRUE(ApplyTdlaMethod("3dla-ne", &o));
+  EXPECT_TRUE(o.nlos_exclusion && o.lidar_slip_detection);
+  EXPECT_FALSE(ApplyTdlaMethod("3dla-xx", &o));
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.max_phase_residual_m = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("max_phase_residual_m"), std::string::npos);
+  TdlaRunRequest req;
+  req.dataset = "/nonexistent/dataset";
+  req.out = TempDir("bad").string();
+  auto r = RunTdlaOnDataset(req);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().kind, ErrorKind::kNotFound);
+}
+
+}  // namespace
+}  // namespace canyon::tdla
