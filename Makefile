@@ -34,6 +34,7 @@ sanitize: deps
 	  > build-asan.configure.log 2>&1 || (cat build-asan.configure.log; exit 1)
 	@cmake --build build-asan -j $(JOBS)
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan_suppressions.txt \
 	  ctest -LE 'validation|slow' --output-on-failure -j $(JOBS) --timeout 900
 
 clean:

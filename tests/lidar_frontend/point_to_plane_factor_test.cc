@@ -87,9 +87,11 @@ TEST(PointToPlaneFactor, GradientCheckerOnPoseManifold) {
     std::unique_ptr<ceres::CostFunction> cost(CreatePointToPlaneCost(c.obs, c.ext));
     ceres::NumericDiffOptions nd;
     ceres::GradientChecker checker(cost.get(), &manifolds, nd);
-    ceres::GradientChecker::ProbeResults results;
     const double* params[1] = {c.pose.data()};
-    EXPECT_TRUE(checker.Probe(params, 1e-7, &results)) << results.error_log;
+    // No ProbeResults here: its Eigen matrices are allocated inside libceres and freed by this
+    // translation unit, which AddressSanitizer reports as a mismatched aligned free (the
+    // sanitizer build); the case index says which probe failed.
+    EXPECT_TRUE(checker.Probe(params, 1e-7, nullptr)) << "case " << i;
   }
 }
 
