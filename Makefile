@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test validate demo sanitize clean
+.PHONY: all deps configure build test validate validate-long demo sanitize clean
 
 all: build
 
@@ -19,11 +19,15 @@ build: configure
 
 # Unit and integration tests (everything but the long `validation` label).
 test: build
-	@cd $(BUILD) && ctest -LE validation --output-on-failure -j $(JOBS) --timeout 600
+	@cd $(BUILD) && ctest -LE 'validation|long' --output-on-failure -j $(JOBS) --timeout 600
 
 # Long validations: peer comparisons with rnx2rtkp, 10-minute simulations.
 validate: build
 	@cd $(BUILD) && ctest -L validation --output-on-failure -j $(JOBS) --timeout 1800
+
+# The longest goal runs (3DLA 10-minute, 3-seed tables; hours of CPU): not in CI.
+validate-long: build
+	@cd $(BUILD) && ctest -L long --output-on-failure -j $(JOBS)
 
 demo: build
 	@$(BUILD)/bin/canyon demo --out $(BUILD)/demo
@@ -35,7 +39,7 @@ sanitize: deps
 	@cmake --build build-asan -j $(JOBS)
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan_suppressions.txt \
-	  ctest -LE 'validation|slow' --output-on-failure -j $(JOBS) --timeout 900
+	  ctest -LE 'validation|slow|long' --output-on-failure -j $(JOBS) --timeout 900
 
 clean:
 	rm -rf $(BUILD) build-asan

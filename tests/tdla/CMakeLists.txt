@@ -19,10 +19,12 @@ canyon_test(tdla_pipeline_test
   TIMEOUT 600
 )
 add_dependencies(tdla_pipeline_test canyon)
+# The issue's 10-minute, 3-seed goal runs: hours of CPU, so label `long` (make validate-long),
+# outside make test and make validate (CI).
 canyon_test(tdla_validation_test
   SOURCES tdla_validation_test.cc
   DEPS canyon_core
-  LABELS validation
+  LABELS long
   TIMEOUT 14400
 )
 add_dependencies(tdla_validation_test canyon)
