@@ -16,6 +16,7 @@
 #include "core/rinex/rinex_obs.h"
 #include "core/solution/pos_file.h"
 #include "core/staged_output.h"
+#include "estimator/rtk/satellite_rows.h"
 #include "estimator/rtk/rtk_run.h"
 #include "tools/command_registry.h"
 #include "tools/progress_bar.h"
@@ -70,17 +71,7 @@ std::string SatellitesCsv(const RtkRunResult& run) {
   std::string s = SatellitesCsvHeader() + "\n";
   for (const RtkEpochSolution& e : run.epochs) {
     for (const RtkSatRecord& r : e.sats) {
-      SatelliteRow row;
-      row.time = e.time;
-      row.sat = r.sat;
-      row.used = r.used;
-      row.nlos_flag = r.nlos_flag;
-      row.fixed_ambiguity = r.fixed_ambiguity;
-      row.master = r.master;
-      row.signal = r.signal;
-      row.azimuth_deg = r.azimuth_deg;
-      row.elevation_deg = r.elevation_deg;
-      s += FormatSatelliteRow(row) + "\n";
+      s += FormatSatelliteRow(ToSatelliteRow(e.time, r)) + "\n";
     }
   }
   return s;

@@ -57,7 +57,6 @@ Fit Solve(const Eigen::Vector3d& p_start, const std::vector<bool>& use, bool qzs
     Eigen::LDLT<Eigen::MatrixXd> ldlt(N);
     if (ldlt.info() != Eigen::Success || ldlt.rcond() < 1e-12) return f;
     const Eigen::VectorXd dx = ldlt.solve(H.transpose() * w.asDiagonal() * y);
-    // The clock columns absorb the constant part: the residual is y - H dx at the new point.
     f.p += dx.head<3>();
     if (!f.p.allFinite()) return f;
     if (dx.head<3>().norm() < 1e-4 || iter == 9) {

@@ -1,3 +1,4 @@
+#include "estimator/rtk/satellite_rows.h"
 #include "estimator/tdla/tdla_run.h"
 
 #include <algorithm>
@@ -182,17 +183,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
     else ++summary.no_gnss;
     pos.push_back(p);
     for (const RtkSatRecord& r : o.sats) {
-      SatelliteRow row;
-      row.time = o.time;
-      row.sat = r.sat;
-      row.used = r.used;
-      row.nlos_flag = r.nlos_flag;
-      row.fixed_ambiguity = r.fixed_ambiguity;
-      row.master = r.master;
-      row.signal = r.signal;
-      row.azimuth_deg = r.azimuth_deg;
-      row.elevation_deg = r.elevation_deg;
-      sats += FormatSatelliteRow(row) + "\n";
+      sats += FormatSatelliteRow(ToSatelliteRow(o.time, r)) + "\n";
     }
     std::snprintf(buf, sizeof(buf), "%d,%.3f,%d,%d,%d,%.3f,%.5f,%.5f,%d,%d,%d,%d\n", o.time.week(),
                   o.time.tow_s(), static_cast<int>(o.quality), o.num_sats, o.num_ambiguities,
