@@ -48,6 +48,7 @@ canyon_library(canyon_estimator
     tdla/window_ambiguity.cc
     tdla/td_slip_detector.cc
     tdla/nlos_map.cc
+    tdla/cn0_template.cc
     tdla/pose_graph.cc
     tdla/tdla_window.cc
     tdla/tdla_run.cc

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
+#include <unordered_map>
 
 #include <nanoflann.hpp>
 
@@ -29,28 +29,44 @@ NlosMap::~NlosMap() = default;
 
 namespace {
 
-std::vector<Eigen::Vector3d> VoxelDownsample(const std::vector<Eigen::Vector3d>& pts, double voxel) {
-  if (!(voxel > 0)) return pts;
-  std::unordered_set<uint64_t> seen;
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(pts.size() / 4 + 1);
-  for (const Eigen::Vector3d& p : pts) {
+// Keeps the first point of every voxel; a kept point is a top-ring point when any point of its
+// voxel is.
+void VoxelDownsample(const std::vector<Eigen::Vector3d>& pts, const std::vector<bool>& top,
+                     double voxel, std::vector<Eigen::Vector3d>* out_pts, std::vector<bool>* out_top) {
+  const bool has_top = top.size() == pts.size();
+  std::unordered_map<uint64_t, size_t> seen;
+  out_pts->clear();
+  out_top->clear();
+  out_pts->reserve(voxel > 0 ? pts.size() / 4 + 1 : pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Eigen::Vector3d& p = pts[i];
     if (!p.allFinite()) continue;
-    const auto c = [&](double x) {
-      return static_cast<uint64_t>(static_cast<int64_t>(std::floor(x / voxel)) + (1 << 20)) &
-             0x1FFFFF;
-    };
-    const uint64_t key = (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
-    if (seen.insert(key).second) out.push_back(p);
+    const bool t = has_top && top[i];
+    if (voxel > 0) {
+      const auto c = [&](double x) {
+        return static_cast<uint64_t>(static_cast<int64_t>(std::floor(x / voxel)) + (1 << 20)) &
+               0x1FFFFF;
+      };
+      const uint64_t key = (c(p.x()) << 42) | (c(p.y()) << 21) | c(p.z());
+      auto [it, inserted] = seen.emplace(key, out_pts->size());
+      if (!inserted) {
+        if (t) (*out_top)[it->second] = true;
+        continue;
+      }
+    }
+    out_pts->push_back(p);
+    out_top->push_back(t);
   }
-  return out;
 }
 
 }  // namespace
 
 void NlosMap::AddKeyframe(int64_t id, const MapPose& pose,
-                          const std::vector<Eigen::Vector3d>& points_body_m) {
-  keyframes_[id] = {pose, VoxelDownsample(points_body_m, options_.voxel_size_m)};
+                          const std::vector<Eigen::Vector3d>& points_body_m,
+                          const std::vector<bool>& top_ring) {
+  Keyframe& k = keyframes_[id];
+  k.pose = pose;
+  VoxelDownsample(points_body_m, top_ring, options_.voxel_size_m, &k.points_body_m, &k.top_ring);
   while (static_cast<int>(keyframes_.size()) > options_.window_keyframes) {
     keyframes_.erase(keyframes_.begin());
   }
@@ -72,14 +88,31 @@ size_t NlosMap::NumPoints() const {
   return n;
 }
 
+uint64_t NlosMap::ColumnKey(double e, double n) const {
+  const auto c = [&](double x) {
+    return static_cast<uint64_t>(static_cast<int64_t>(std::floor(x / options_.column_cell_m)) +
+                                 (int64_t{1} << 31)) & 0xFFFFFFFFULL;
+  };
+  return (c(e) << 32) | c(n);
+}
+
 void NlosMap::Rebuild() {
   tree_ = std::make_unique<Tree>();
   max_up_m_ = -1e300;
+  columns_.clear();
   for (const auto& [id, k] : keyframes_) {
     const Eigen::Matrix3d R = k.pose.q_enu_body.normalized().toRotationMatrix();
-    for (const Eigen::Vector3d& p : k.points_body_m) {
-      tree_->cloud.pts.push_back(R * p + k.pose.p_enu_m);
-      max_up_m_ = std::max(max_up_m_, tree_->cloud.pts.back().z());
+    for (size_t i = 0; i < k.points_body_m.size(); ++i) {
+      const Eigen::Vector3d q = R * k.points_body_m[i] + k.pose.p_enu_m;
+      tree_->cloud.pts.push_back(q);
+      max_up_m_ = std::max(max_up_m_, q.z());
+      if (!options_.open_top_columns) continue;
+      Column& c = columns_[ColumnKey(q.x(), q.y())];
+      ++c.count;
+      if (q.z() > c.top_m) {
+        c.top_m = q.z();
+        c.open = k.top_ring[i];
+      }
     }
   }
   if (!tree_->cloud.pts.empty()) {
@@ -89,28 +122,41 @@ void NlosMap::Rebuild() {
   dirty_ = false;
 }
 
-bool NlosMap::IsBlocked(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu) {
+LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu) {
   if (dirty_) Rebuild();
-  if (!tree_->index) return false;
+  if (!tree_->index) return LosClass::kClear;
   const double el = std::asin(std::clamp(los_enu.z() / los_enu.norm(), -1.0, 1.0));
-  if (el < options_.min_elevation_deg * 3.14159265358979323846 / 180.0) return false;
+  if (el < options_.min_elevation_deg * 3.14159265358979323846 / 180.0) return LosClass::kClear;
   const Eigen::Vector3d u = los_enu.normalized();
   const size_t k = static_cast<size_t>(options_.min_neighbours);
   std::vector<uint32_t> idx(k);
   std::vector<double> d2(k);
   const double r2 = options_.radius_m * options_.radius_m;
+  const double min_wall_top = p_antenna_enu_m.z() + options_.wall_min_height_m;
+  bool above_open_column = false;
   for (double s = options_.start_distance_m; s <= options_.max_distance_m; s += options_.step_m) {
-    Eigen::Vector3d q = p_antenna_enu_m + s * u;
-    if (q.z() > max_up_m_ + options_.radius_m) {
-      if (!options_.extend_walls_upward) break;
-      // Test at the top of the map: a wall seen up to there is taken to continue upwards.
-      q.z() = max_up_m_;
-      if (q.z() < p_antenna_enu_m.z() + options_.wall_min_height_m) break;
+    const Eigen::Vector3d q = p_antenna_enu_m + s * u;
+    const bool below_map_top = q.z() <= max_up_m_ + options_.radius_m;
+    if (below_map_top) {
+      const size_t found = tree_->index->knnSearch(q.data(), k, idx.data(), d2.data());
+      if (found == k && d2[k - 1] <= r2) return LosClass::kBlocked;
     }
-    const size_t found = tree_->index->knnSearch(q.data(), k, idx.data(), d2.data());
-    if (found == k && d2[k - 1] <= r2) return true;
+    if (options_.open_top_columns) {
+      if (above_open_column) {
+        if (!below_map_top) break;  // only a map hit could still change the verdict
+        continue;
+      }
+      auto it = columns_.find(ColumnKey(q.x(), q.y()));
+      if (it != columns_.end()) {
+        const Column& c = it->second;
+        above_open_column = c.open && c.count >= options_.min_column_points && q.z() > c.top_m &&
+                            c.top_m >= min_wall_top;
+      }
+    } else if (!below_map_top) {
+      break;
+    }
   }
-  return false;
+  return above_open_column ? LosClass::kBlockedAboveMap : LosClass::kClear;
 }
 
 Eigen::Vector3d NlosMap::LosFromAzEl(double azimuth_rad, double elevation_rad) {

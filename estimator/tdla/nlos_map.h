@@ -8,12 +8,15 @@
 // from the antenna p_r,t^EN, step along the line of sight u (ENU unit vector) by step_m from
 // start_distance_m to max_distance_m (or until the search point is above the highest map
 // point + radius_m); if at any step at least min_neighbours map points lie within radius_m,
-// the satellite is blocked (NLOS). nanoflann stays in nlos_map.cc.
+// the satellite is blocked (NLOS). Our addition: above the highest map point of an open-topped
+// wall column (its top cut by the LiDAR's upper field of view, tdla_options.h) the line of
+// sight is blocked too. nanoflann stays in nlos_map.cc.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -28,6 +31,10 @@ struct MapPose {
   Eigen::Quaterniond q_enu_body = Eigen::Quaterniond::Identity();
 };
 
+// Outcome of a line-of-sight test: clear, blocked by map points (the paper's search), or
+// blocked only above the top of an open-topped wall column (a guess: see cn0_template.h).
+enum class LosClass { kClear, kBlocked, kBlockedAboveMap };
+
 class NlosMap {
  public:
   explicit NlosMap(const NlosMapOptions& options);
@@ -35,9 +42,11 @@ class NlosMap {
   NlosMap(const NlosMap&) = delete;
   NlosMap& operator=(const NlosMap&) = delete;
 
-  // Adds a keyframe (points in the body frame, voxel-downsampled here); drops the oldest when
-  // more than window_keyframes are held. Ids must increase.
-  void AddKeyframe(int64_t id, const MapPose& pose, const std::vector<Eigen::Vector3d>& points_body_m);
+  // Adds a keyframe (points in the body frame, voxel-downsampled here; top_ring[i] when point
+  // i came from the LiDAR's highest beam, empty = none did); drops the oldest when more than
+  // window_keyframes are held. Ids must increase.
+  void AddKeyframe(int64_t id, const MapPose& pose, const std::vector<Eigen::Vector3d>& points_body_m,
+                   const std::vector<bool>& top_ring = {});
   // New poses for held keyframes (others ignored). The ENU map is rebuilt at the next query.
   void UpdatePoses(const std::map<int64_t, MapPose>& poses);
 
@@ -46,8 +55,12 @@ class NlosMap {
   int64_t FirstId() const { return keyframes_.empty() ? INT64_MIN : keyframes_.begin()->first; }
   size_t NumPoints() const;
 
-  // True when the line of sight from p_antenna along u (unit, ENU) is blocked by the map.
-  bool IsBlocked(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu);
+  // The line of sight from p_antenna along u (unit, ENU) against the map.
+  LosClass Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu);
+  // Classify() != kClear.
+  bool IsBlocked(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu) {
+    return Classify(p_antenna_enu_m, los_enu) != LosClass::kClear;
+  }
   // ENU unit vector of azimuth (clockwise from north) and elevation.
   static Eigen::Vector3d LosFromAzEl(double azimuth_rad, double elevation_rad);
 
@@ -55,15 +68,23 @@ class NlosMap {
   struct Keyframe {
     MapPose pose;
     std::vector<Eigen::Vector3d> points_body_m;
+    std::vector<bool> top_ring;
+  };
+  struct Column {
+    double top_m = -1e300;  // highest point (ENU up)
+    bool open = false;      // that point came from the top ring
+    int count = 0;
   };
   struct Tree;
   void Rebuild();
+  uint64_t ColumnKey(double e, double n) const;
 
   NlosMapOptions options_;
   std::map<int64_t, Keyframe> keyframes_;
   std::unique_ptr<Tree> tree_;
   bool dirty_ = true;
   double max_up_m_ = 0.0;
+  std::unordered_map<uint64_t, Column> columns_;
 };
 
 }  // namespace canyon::tdla

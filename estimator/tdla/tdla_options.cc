@@ -46,6 +46,20 @@ bool NlosMapOptions::IsValid(std::string* why) const {
       start_distance_m >= max_distance_m) {
     return Fail(why, "nlos.start_distance_m must be in [0, max_distance_m)");
   }
+  if (!Positive(column_cell_m)) return Fail(why, "nlos.column_cell_m must be > 0");
+  if (min_column_points < 1) return Fail(why, "nlos.min_column_points must be >= 1");
+  if (!(top_ring_tolerance_deg >= 0 && top_ring_tolerance_deg < 10)) {
+    return Fail(why, "nlos.top_ring_tolerance_deg must be in [0, 10)");
+  }
+  if (!std::isfinite(wall_min_height_m)) return Fail(why, "nlos.wall_min_height_m must be finite");
+  if (!(cn0_margin_db >= 0 && cn0_margin_db < 60)) return Fail(why, "nlos.cn0_margin_db must be in [0, 60)");
+  if (!(cn0_only_margin_db >= 0 && cn0_only_margin_db < 60)) {
+    return Fail(why, "nlos.cn0_only_margin_db must be in [0, 60)");
+  }
+  if (!(cn0_template_percentile >= 0 && cn0_template_percentile <= 100)) {
+    return Fail(why, "nlos.cn0_template_percentile must be in [0, 100]");
+  }
+  if (cn0_template_min_samples < 1) return Fail(why, "nlos.cn0_template_min_samples must be >= 1");
   return true;
 }
 

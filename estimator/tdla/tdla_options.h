@@ -38,14 +38,36 @@ struct NlosMapOptions {
   int min_neighbours = 3;        // more than this many map points -> blocked
   double max_distance_m = 250.0; // search no further than this along the line of sight
   double start_distance_m = 1.5; // skip the vehicle's own points near the antenna
-  double min_elevation_deg = 0.0;  // satellites below are not tested (left to the mask)
+  double min_elevation_deg = 0.0;  // satellites below are not tested (all tracked ones above are,
+                                   // also those below the estimator's elevation mask)
   double voxel_size_m = 0.3;     // per-keyframe voxel downsampling of the map (0 = off)
-  // Our addition (not in the paper): above the highest map point the ray is tested at that
-  // height, i.e. walls seen up to the top of the map are taken to continue upwards (the
-  // LiDAR's upper field of view, +10.7 deg on an HDL-32E, rarely sees a facade's top); only
-  // map points at least wall_min_height_m above the antenna count for it.
-  bool extend_walls_upward = false;
+  // Our addition (not in the paper): open-topped wall columns. An HDL-32E sees at most
+  // +10.7 deg above its horizon, so a facade 15 m away is in the map only up to ~3 m above the
+  // sensor unless it was seen from far away; most NLOS lines of sight cross facades above
+  // that. The map keeps, per column_cell_m x column_cell_m column, its highest point and
+  // whether that point came from the LiDAR's top ring (its highest beam elevation, measured on
+  // the sweeps, within top_ring_tolerance_deg): then the wall was cut by the field of view, not
+  // seen to its top, and is taken to continue upwards. A line of sight above such a column's
+  // highest point is blocked when the column holds at least min_column_points points and its
+  // top is at least wall_min_height_m above the antenna. A column whose top was seen by a
+  // lower beam (a roof edge with sky above it) blocks only up to that top.
+  bool open_top_columns = true;
+  double column_cell_m = 1.0;
+  int min_column_points = 3;
+  double top_ring_tolerance_deg = 0.7;
   double wall_min_height_m = 1.0;
+  // A satellite blocked only above an open-topped column is NLOS when its C/N0 is also below
+  // the line-of-sight template of its elevation minus cn0_margin_db (cn0_template.h: the
+  // cn0_template_percentile of the map-clear signals, learned on the run; until a bin has
+  // cn0_template_min_samples the map's guess alone decides). false: the guess alone.
+  bool open_top_needs_low_cn0 = true;
+  double cn0_margin_db = 6.0;
+  // A satellite the map finds clear is NLOS when its C/N0 is more than this below the
+  // template (the blocking wall lies outside the map: behind a corner, beyond the window);
+  // 0 = off (the map's verdict alone, as the paper).
+  double cn0_only_margin_db = 10.0;
+  double cn0_template_percentile = 75.0;
+  int cn0_template_min_samples = 20;
   bool IsValid(std::string* why) const;
 };
 

@@ -16,6 +16,7 @@
 #include "estimator/rtk/sd_epoch.h"
 #include "estimator/rtk/signal_plan.h"
 #include "estimator/tdla/ambiguity_factor.h"
+#include "estimator/tdla/cn0_template.h"
 #include "estimator/tdla/dd_carrier_factor.h"
 #include "estimator/tdla/dd_code_factor.h"
 #include "estimator/tdla/doppler_factor.h"
@@ -148,12 +149,19 @@ struct TdlaWindow::Impl {
     int64_t frame;
   };
   std::map<AmbKey, Last> last_amb;
+  // Signals (satellite index x 4 + frequency) with a slip since the last keyframe: the
+  // ambiguity chain links keyframe to keyframe, so a slip flagged at an epoch of a dropped
+  // frame must still break the link of the next kept one.
+  std::set<int> slipped_since_keyframe;
+  Cn0Template cn0_template;
   std::vector<TdlaFrameOutput> outputs;
   struct PendingKeyframe {
     int64_t id;
     MapPose pose;
     std::vector<Eigen::Vector3d> points;
+    std::vector<bool> top_ring;
   };
+  double top_beam_elevation_rad = -1e300;  // highest LiDAR beam seen so far (LiDAR frame)
   std::vector<PendingKeyframe> map_pending;
   bool map_poses_dirty = false;
   std::set<ceres::ResidualBlockId> vs_ids;
@@ -164,7 +172,8 @@ struct TdlaWindow::Impl {
        const ObsHeader& rh, const ObsHeader& bh, const Eigen::Vector3d& pb,
        std::vector<std::pair<GpsTime, Eigen::Vector3d>> g)
       : o(opt), frame(f), lever(l), extrinsic(ex), epochs(std::move(ep)), eph(e), plan(rh, bh),
-        p_base(pb), gyro(std::move(g)), slips(opt.slips), map(opt.nlos), graph(opt.graph, l) {
+        p_base(pb), gyro(std::move(g)), slips(opt.slips), map(opt.nlos), graph(opt.graph, l),
+        cn0_template(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples) {
     vs_extrinsic.q_body_lidar = Eigen::Quaterniond(ex.R_lidar_to_body).normalized();
     vs_extrinsic.t_body_lidar_m = ex.p_lidar_in_body_m;
     rtk.elevation_mask_deg = o.elevation_mask_deg;
@@ -178,6 +187,13 @@ struct TdlaWindow::Impl {
                                [](const auto& a, GpsTime x) { return a.first < x; });
     if (it == gyro.end()) return gyro.back().second;
     return it->second;
+  }
+
+  // The rover's C/N0 of the observation's signal (NaN when not reported).
+  double RoverCn0(const ObsEpoch& rover, const SdObservation& s) const {
+    const SatObservation* so = rover.Find(s.sat);
+    const SignalObservation* sig = so ? so->FindBand(plan.Band(s.sat.system, s.frequency)) : nullptr;
+    return sig && sig->has_cn0() ? sig->cn0_dbhz : std::nan("");
   }
 
   std::unique_ptr<Epoch> Prepare(const lio::WindowFrame& kf, const lio::WindowFrame& c,
@@ -253,12 +269,28 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   auto t0 = Clock::now();
   std::vector<bool> nlos(n, false);
   if (o.nlos_exclusion && map.NumKeyframes() > 0) {
+    // Every tracked satellite is classified, also those below the elevation mask (flagged in
+    // satellites.csv; the mask leaves them out of the solution anyway).
     std::map<SatId, bool> blocked;
     for (int i = 0; i < n; ++i) {
-      if (!e.above_mask[i]) continue;
+      if (!(e.obs[i].elevation_rad > 0)) continue;
       auto it = blocked.find(e.obs[i].sat);
       if (it == blocked.end()) {
-        const bool b = map.IsBlocked(p_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], e.obs[i].elevation_rad));
+        const double el = e.obs[i].elevation_rad;
+        const LosClass c = map.Classify(p_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
+        const double cn0 = RoverCn0(*in.rover, e.obs[i]);
+        bool b = c == LosClass::kBlocked;
+        if (c == LosClass::kClear) cn0_template.Add(el, cn0);
+        const std::optional<double> los_cn0 = cn0_template.At(el);
+        const bool cn0_known = los_cn0 && std::isfinite(cn0);
+        if (c == LosClass::kBlockedAboveMap) {
+          // Above the LiDAR's view the wall is a guess: NLOS when the C/N0 is low too.
+          b = !o.nlos.open_top_needs_low_cn0 || !cn0_known || cn0 < *los_cn0 - o.nlos.cn0_margin_db;
+        } else if (c == LosClass::kClear && cn0_known && o.nlos.cn0_only_margin_db > 0) {
+          // No map evidence (the blocking wall is outside the map): a C/N0 far below the
+          // line-of-sight level still marks a reflected signal.
+          b = cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+        }
         it = blocked.emplace(e.obs[i].sat, b).first;
         if (b) {
           ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
@@ -293,7 +325,12 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       if (td_index[i] >= 0) slip[i] = ep->td[td_index[i]].lli_slip;
     }
   }
-  for (int i = 0; i < n; ++i) ep->slips += slip[i] ? 1 : 0;
+  for (int i = 0; i < n; ++i) {
+    ep->slips += slip[i] ? 1 : 0;
+    const int key = e.obs[i].sat.Index() * 4 + e.obs[i].frequency;
+    if (slipped_since_keyframe.count(key) != 0) slip[i] = true;
+    if (slip[i]) slipped_since_keyframe.insert(key);
+  }
   std::vector<bool> usable_code(n), usable_phase(n);
   for (int i = 0; i < n; ++i) {
     const SdObservation& s = e.obs[i];
@@ -476,6 +513,7 @@ void TdlaWindow::OnLidarMatches(const lio::WindowFrame& current,
     v.n_enu = obs[i].n_enu;
     Residual r;
     r.cost.reset(CreateVirtualSatelliteFactor(v, m.vs_extrinsic, m.o.vs.sigma_m, w));
+    r.loss = &m.huber;  // moving vehicles and wrong correspondences
     r.blocks = {current.pose};
     r.vs = true;
     m.cur->vs.push_back(std::move(r));
@@ -686,6 +724,7 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
   TdlaFrameOutput& out = m.cur->out;
   out.keyframe = keyframe;
   if (keyframe) {
+    m.slipped_since_keyframe.clear();
     for (auto& ep : m.cur->epochs) {
       for (auto& a : ep->ambs) m.last_amb[a->key] = {a.get(), ep->t, current.id};
     }
@@ -697,13 +736,33 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
     if (!points_lidar.empty() && m.o.nlos_exclusion) {
       const Eigen::Isometry3d T = m.extrinsic.T_body_lidar();
       std::vector<Eigen::Vector3d> body;
+      std::vector<double> elevation;
       body.reserve(points_lidar.size());
-      for (const auto& p : points_lidar) body.push_back(T * p);
-      m.map_pending.push_back({current.id, pose, std::move(body)});
+      elevation.reserve(points_lidar.size());
+      for (const auto& p : points_lidar) {
+        body.push_back(T * p);
+        elevation.push_back(std::atan2(p.z(), std::hypot(p.x(), p.y())));
+      }
+      // The highest beam's elevation: the running maximum of the sweeps' 99.5th percentile
+      // (robust to the few near points the deskewing moves above it).
+      std::vector<double> finite;
+      for (double v : elevation) {
+        if (std::isfinite(v)) finite.push_back(v);
+      }
+      if (finite.size() >= 200) {
+        const auto q = finite.begin() + static_cast<long>(finite.size() * 995 / 1000);
+        std::nth_element(finite.begin(), q, finite.end());
+        m.top_beam_elevation_rad = std::max(m.top_beam_elevation_rad, *q);
+      }
+      // Top-ring points: within the tolerance of the highest beam elevation seen so far.
+      const double top_min = m.top_beam_elevation_rad - m.o.nlos.top_ring_tolerance_deg * kDegToRad;
+      std::vector<bool> top(elevation.size());
+      for (size_t i = 0; i < elevation.size(); ++i) top[i] = elevation[i] >= top_min;
+      m.map_pending.push_back({current.id, pose, std::move(body), std::move(top)});
       // The map is re-indexed when keyframes are added: in batches (a rebuild per keyframe
       // would dominate the run time); with the corrected map the held poses follow the graph.
       if (static_cast<int>(m.map_pending.size()) >= m.o.nlos_map_batch_keyframes) {
-        for (auto& k : m.map_pending) m.map.AddKeyframe(k.id, k.pose, k.points);
+        for (auto& k : m.map_pending) m.map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
         m.map_pending.clear();
         m.map_poses_dirty = m.o.corrected_map;
       }

@@ -6,6 +6,7 @@ canyon_test(tdla_test
     window_ambiguity_test.cc
     td_slip_test.cc
     nlos_map_test.cc
+    cn0_template_test.cc
     pose_graph_test.cc
   DEPS canyon_estimator canyon_core Ceres::ceres
 )
