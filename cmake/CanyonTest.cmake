@@ -1,6 +1,11 @@
 # canyon_test(name SOURCES ... DEPS ... [LABELS ...]): one gtest binary, every case its own ctest.
 include(GoogleTest)
 
+# Test code is compiled at -O1: the code under test is the libraries' (at the build type's
+# level, -O3 in Release); the test bodies only set up and compare. -O1 instead of -O3 saves
+# ~a third of their compile time, i.e. minutes of a clean `make test` on 2 cores.
+set(CANYON_TEST_OPT_FLAGS -O1 CACHE STRING "Optimisation flags of the test binaries' own code")
+
 # Every test binary reuses one precompiled header (the common headers plus gtest) instead of
 # building its own: 30+ per-target PCH compiles cost minutes of a clean build on 2 cores. When a
 # target's flags make the shared PCH unusable, GCC says so (-Winvalid-pch) and parses the
@@ -10,7 +15,7 @@ if(CANYON_PCH AND NOT TARGET canyon_test_pch)
   target_link_libraries(canyon_test_pch PRIVATE GTest::gtest Eigen3::Eigen
                                                 nlohmann_json::nlohmann_json)
   target_compile_features(canyon_test_pch PUBLIC cxx_std_20)
-  target_compile_options(canyon_test_pch PRIVATE -Wall -Wextra)
+  target_compile_options(canyon_test_pch PRIVATE -Wall -Wextra ${CANYON_TEST_OPT_FLAGS})
   if(CANYON_SANITIZE)
     target_compile_options(canyon_test_pch PRIVATE -fsanitize=${CANYON_SANITIZE}
                            -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -33,6 +38,7 @@ function(canyon_test name)
   else()
     canyon_target_options(${name})
   endif()
+  target_compile_options(${name} PRIVATE ${CANYON_TEST_OPT_FLAGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
