@@ -8,6 +8,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# Release at -O2, not CMake's -O3: a clean `make test` on 2 cores must stay under 15 minutes
+# (measured 15 min 55 s at -O3), and GCC 12's -O2 already vectorises with the cheap cost model.
+string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+string(REPLACE "-O3" "-O2" CMAKE_C_FLAGS_RELEASE "${CMAKE_C_FLAGS_RELEASE}")
 
 # Debian's ROS bag libraries need the system Python (the pyenv one lacks ament_package).
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "System Python for Debian's ROS packages")

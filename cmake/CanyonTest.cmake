@@ -2,7 +2,7 @@
 include(GoogleTest)
 
 # Test code is compiled at -O1: the code under test is the libraries' (at the build type's
-# level, -O3 in Release); the test bodies only set up and compare. -O1 instead of -O3 saves
+# level, -O2 in Release); the test bodies only set up and compare. -O1 instead of -O2/-O3 saves
 # ~a third of their compile time, i.e. minutes of a clean `make test` on 2 cores.
 set(CANYON_TEST_OPT_FLAGS -O1 CACHE STRING "Optimisation flags of the test binaries' own code")
 
