@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test validate validate-long demo sanitize clean
+.PHONY: all deps configure build test validate validate-long demo sanitize sanitize-core clean
 
 all: build
 
@@ -40,6 +40,19 @@ sanitize: deps
 	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan_suppressions.txt \
 	  ctest -LE 'validation|slow|long' --output-on-failure -j $(JOBS) --timeout 900
+
+# The library unit tests alone under the sanitizers (core, RINEX, ephemeris, LAMBDA, RTK, LIO,
+# LiDAR front end, 3DLA): about a third of the full sanitizer build, so CI can afford it.
+# Test binaries not built here appear in ctest as <target>_NOT_BUILT and are left out.
+SANITIZE_CORE_TESTS = core_test ephemeris_test rinex_test lambda_test rtk_test lio_test \
+  lidar_frontend_test tdla_test tdla_evaluate_test
+sanitize-core: deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANYON_SANITIZE=address,undefined \
+	  > build-asan.configure.log 2>&1 || (cat build-asan.configure.log; exit 1)
+	@cmake --build build-asan -j $(JOBS) --target $(SANITIZE_CORE_TESTS)
+	@cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan_suppressions.txt \
+	  ctest -LE 'validation|slow|long' -E '_NOT_BUILT' --output-on-failure -j $(JOBS) --timeout 900
 
 clean:
 	rm -rf $(BUILD) build-asan
