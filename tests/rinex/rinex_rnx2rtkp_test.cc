@@ -30,7 +30,13 @@ std::vector<std::string> Solutions(const std::filesystem::path& pos) {
 std::vector<std::string> RunSpp(const std::filesystem::path& dir, const std::string& tag,
                                 const std::string& sys, const std::vector<std::string>& files) {
   const auto pos = dir / (tag + ".pos");
-  std::string cmd = std::string(kRnx2rtkp) + " -p 0 -sys " + sys + " -o " + pos.string();
+  // Appended piece by piece: GCC 12 reports a false -Warray-bounds on the chained operator+
+  // (GCC bug 105329).
+  std::string cmd = kRnx2rtkp;
+  cmd += " -p 0 -sys ";
+  cmd += sys;
+  cmd += " -o ";
+  cmd += pos.string();
   for (const std::string& f : files) cmd += " " + f;
   const test::CommandResult r = test::RunShell(cmd + " 2>/dev/null");
   EXPECT_EQ(r.status, 0) << cmd << "\n" << r.output;

@@ -56,7 +56,9 @@ TEST(StressGnss, NlosShareRisesWithHeightToWidth) {
     ASSERT_GT(n, 100);
     const double no_direct = (all.count("nlos") ? all.at("nlos") : 0.0) +
                              (all.count("blocked") ? all.at("blocked") : 0.0);
-    if (member++ < 2) EXPECT_GT(nlos, prev_nlos) << d;  // NLOS among the tracked signals rises
+    if (member++ < 2) {
+      EXPECT_GT(nlos, prev_nlos) << d;  // NLOS among the tracked signals rises
+    }
     EXPECT_GT(no_direct, prev_no_direct) << d;
     prev_no_direct = no_direct;
     EXPECT_LT(open, prev_open) << d;   // clear line of sight falls
