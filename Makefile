@@ -42,7 +42,8 @@ sanitize: deps
 	  ctest -LE 'validation|slow|long' --output-on-failure -j $(JOBS) --timeout 900
 
 # The library unit tests alone under the sanitizers (core, RINEX, ephemeris, LAMBDA, RTK, LIO,
-# LiDAR front end, 3DLA): about a third of the full sanitizer build, so CI can afford it.
+# LiDAR front end, 3DLA): 209 tests, about half of the full sanitizer build (~18 minutes on
+# 2 cores), what CI can afford.
 # Test binaries not built here appear in ctest as <target>_NOT_BUILT and are left out.
 SANITIZE_CORE_TESTS = core_test ephemeris_test rinex_test lambda_test rtk_test lio_test \
   lidar_frontend_test tdla_test tdla_evaluate_test
