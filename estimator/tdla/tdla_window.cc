@@ -189,9 +189,9 @@ struct TdlaWindow::Impl {
     return it->second;
   }
 
-  // The rover's C/N0 of the observation's signal (NaN when not reported).
-  double RoverCn0(const ObsEpoch& rover, const SdObservation& s) const {
-    const SatObservation* so = rover.Find(s.sat);
+  // A receiver's C/N0 of the observation's signal (NaN when not reported).
+  double Cn0Of(const ObsEpoch& receiver, const SdObservation& s) const {
+    const SatObservation* so = receiver.Find(s.sat);
     const SignalObservation* sig = so ? so->FindBand(plan.Band(s.sat.system, s.frequency)) : nullptr;
     return sig && sig->has_cn0() ? sig->cn0_dbhz : std::nan("");
   }
@@ -278,7 +278,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       if (it == blocked.end()) {
         const double el = e.obs[i].elevation_rad;
         const LosClass c = map.Classify(p_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
-        const double cn0 = RoverCn0(*in.rover, e.obs[i]);
+        const double cn0 = Cn0Of(*in.rover, e.obs[i]);
         bool b = c == LosClass::kBlocked;
         if (c == LosClass::kClear) cn0_template.Add(el, cn0);
         const std::optional<double> los_cn0 = cn0_template.At(el);
@@ -349,14 +349,8 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     dsat[i].sat_ecef_m = e.rover_sat[i].pos_ecef_m;
     dsat[i].rover_range_correction_m = s.range_rover_m - m.geometric_m;
     dsat[i].base_range_m = s.range_base_m;
-    const char b = plan.Band(s.sat.system, s.frequency);
-    auto cn0 = [&](const ObsEpoch& ep_obs) {
-      const SatObservation* so = ep_obs.Find(s.sat);
-      const SignalObservation* sig = so ? so->FindBand(b) : nullptr;
-      return sig && sig->has_cn0() ? sig->cn0_dbhz : std::nan("");
-    };
-    rover_sig[i] = {s.elevation_rad, cn0(*in.rover)};
-    var_sd[i] = SdCodeVarianceM2(o.weights, rover_sig[i], {e.base_elevation_rad[i], cn0(*in.base)});
+    rover_sig[i] = {s.elevation_rad, Cn0Of(*in.rover, s)};
+    var_sd[i] = SdCodeVarianceM2(o.weights, rover_sig[i], {e.base_elevation_rad[i], Cn0Of(*in.base, s)});
   }
   auto mark_used = [&](int i) { ep->sats[rec[e.obs[i].sat]].used = true; };
   // DD code.
