@@ -157,8 +157,11 @@ TEST(MonteCarloCliTest, MpiTwoRanksEqualsThreads) {
   if (test::RunShell("command -v mpirun").status != 0) GTEST_SKIP() << "mpirun not installed";
   const fs::path dir = test::TempDir("mc_cli_mpi");
   const std::string dbm = (dir / "m.sqlite").string(), dbt = (dir / "t.sqlite").string();
+  // Under `make sanitize` the ranks run without LeakSanitizer: Open MPI keeps its own state
+  // (op tables, plugins unloaded at exit) until the process ends (ignored without ASan).
   test::CommandResult m = test::RunShell(
-      "mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(CANYON_BIN_PATH_FOR_TESTS) +
+      "mpirun --allow-run-as-root --oversubscribe -x ASAN_OPTIONS=detect_leaks=0 -np 2 " +
+      std::string(CANYON_BIN_PATH_FOR_TESTS) +
       " montecarlo " + Smoke("ambiguity_smoke.yaml") + " --mpi --db " + dbm);
   ASSERT_EQ(m.status, 0) << m.output;
   test::CommandResult t =
