@@ -4,11 +4,13 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/geodesy.h"
+
 namespace canyon::tdla {
 namespace {
 
 int BinOf(double elevation_rad) {
-  const double deg = elevation_rad * 180.0 / 3.14159265358979323846;
+  const double deg = elevation_rad * kRadToDeg;
   return std::clamp(static_cast<int>(std::floor(deg / 10.0)), 0, Cn0Template::kBins - 1);
 }
 

@@ -2,6 +2,7 @@
 // behind it is flagged, one above it or on the open side is not; the map follows corrected
 // keyframe poses and keeps only the last n keyframes.
 #include <cmath>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -38,56 +39,46 @@ TEST(NlosMap, SatelliteBehindTheWallIsBlockedOneAboveIsNot) {
   EXPECT_TRUE(map.IsBlocked(ant, NlosMap::LosFromAzEl(45 * kDeg, 30 * kDeg)));
 }
 
-// A wall at x = 10 m seen only up to top_m (the LiDAR's upper field of view), its highest row
-// of points from the top ring when top_ring.
-void CutWall(double top_m, bool top_ring, std::vector<Eigen::Vector3d>* p, std::vector<bool>* t) {
+// A map of one wall at x = 10 m seen only up to top_m (the LiDAR's upper field of view), its
+// highest row of points from the top ring when top_ring.
+std::unique_ptr<NlosMap> CutWallMap(double top_m, bool top_ring, const NlosMapOptions& o = {}) {
+  std::vector<Eigen::Vector3d> p;
+  std::vector<bool> t;
   for (double y = -50; y <= 50; y += 0.2) {
     for (double z = 0; z <= top_m + 1e-9; z += 0.2) {
-      p->emplace_back(10.0, y, z);
-      t->push_back(top_ring && z > top_m - 0.1);
+      p.emplace_back(10.0, y, z);
+      t.push_back(top_ring && z > top_m - 0.1);
     }
   }
+  auto map = std::make_unique<NlosMap>(o);
+  map->AddKeyframe(0, MapPose{}, p, t);
+  return map;
 }
 
 TEST(NlosMap, WallCutByTheFieldOfViewContinuesUpwards) {
   const Eigen::Vector3d ant(0, 0, 1.5);
   const Eigen::Vector3d east60 = NlosMap::LosFromAzEl(90 * kDeg, 60 * kDeg);
-  std::vector<Eigen::Vector3d> pts;
-  std::vector<bool> top;
-  CutWall(3.0, true, &pts, &top);
-  NlosMap open(NlosMapOptions{});
-  open.AddKeyframe(0, MapPose{}, pts, top);
+  const auto open = CutWallMap(3.0, true);
   // At x = 10 the ray is 1.5 + 10 tan 60 = 18.8 m high, far above the 3 m seen: the wall's top
   // was cut by the field of view, so it is taken to continue and the satellite is blocked.
-  EXPECT_TRUE(open.IsBlocked(ant, east60));
-  EXPECT_FALSE(open.IsBlocked(ant, NlosMap::LosFromAzEl(270 * kDeg, 60 * kDeg)));  // open side
+  EXPECT_TRUE(open->IsBlocked(ant, east60));
+  EXPECT_FALSE(open->IsBlocked(ant, NlosMap::LosFromAzEl(270 * kDeg, 60 * kDeg)));  // open side
   // North-east at 60 deg crosses x = 10 at y = 10, inside the wall's extent; at azimuth 9 deg
   // it crosses x = 10 at y = 63 m, beyond the wall's end at y = 50.
-  EXPECT_TRUE(open.IsBlocked(ant, NlosMap::LosFromAzEl(45 * kDeg, 60 * kDeg)));
-  EXPECT_FALSE(open.IsBlocked(ant, NlosMap::LosFromAzEl(9.0 * kDeg, 60 * kDeg)));
+  EXPECT_TRUE(open->IsBlocked(ant, NlosMap::LosFromAzEl(45 * kDeg, 60 * kDeg)));
+  EXPECT_FALSE(open->IsBlocked(ant, NlosMap::LosFromAzEl(9.0 * kDeg, 60 * kDeg)));
   // The same points with their top seen by a lower beam (a roof edge, sky above): clear.
-  std::vector<Eigen::Vector3d> pts2;
-  std::vector<bool> top2;
-  CutWall(3.0, false, &pts2, &top2);
-  NlosMap closed(NlosMapOptions{});
-  closed.AddKeyframe(0, MapPose{}, pts2, top2);
-  EXPECT_FALSE(closed.IsBlocked(ant, east60));
+  const auto closed = CutWallMap(3.0, false);
+  EXPECT_FALSE(closed->IsBlocked(ant, east60));
   // Below its top the closed wall still blocks (the paper's neighbour search).
-  EXPECT_TRUE(closed.IsBlocked(ant, NlosMap::LosFromAzEl(90 * kDeg, 5 * kDeg)));
+  EXPECT_TRUE(closed->IsBlocked(ant, NlosMap::LosFromAzEl(90 * kDeg, 5 * kDeg)));
   // The option off: the paper's search only.
   NlosMapOptions off;
   off.open_top_columns = false;
-  NlosMap paper(off);
-  paper.AddKeyframe(0, MapPose{}, pts, top);
-  EXPECT_FALSE(paper.IsBlocked(ant, east60));
+  EXPECT_FALSE(CutWallMap(3.0, true, off)->IsBlocked(ant, east60));
   // An open-topped obstacle whose top is less than wall_min_height_m (1 m) above the antenna
   // (a car roof cut by the beam) is not extended upwards.
-  std::vector<Eigen::Vector3d> low;
-  std::vector<bool> low_top;
-  CutWall(2.2, true, &low, &low_top);
-  NlosMap car(NlosMapOptions{});
-  car.AddKeyframe(0, MapPose{}, low, low_top);
-  EXPECT_FALSE(car.IsBlocked(ant, east60));
+  EXPECT_FALSE(CutWallMap(2.2, true)->IsBlocked(ant, east60));
 }
 
 TEST(NlosMap, MapFollowsCorrectedPoses) {
