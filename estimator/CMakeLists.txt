@@ -42,6 +42,7 @@ canyon_library(canyon_estimator
     tdla/dd_carrier_factor.cc
     tdla/doppler_factor.cc
     tdla/ambiguity_factor.cc
+    tdla/map_offset_factor.cc
     tdla/virtual_satellite_factor.cc
     tdla/vs_balance.cc
     tdla/window_information.cc

@@ -47,6 +47,8 @@ struct EstimateArgs {
   double lio_max_duration_s = 0.0;
   int pcm_window = 60;            // 3dla-ne: --pcm-window
   double vs_weight = 1.0;         // 3dla*: --vs-weight
+  double doppler_ratio = 1.0;     // 3dla*: --doppler-ratio
+  std::string map_offset = "on";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
 };
 
@@ -168,7 +170,8 @@ int RunEstimate(EstimateArgs a) {
       a.method == "3dla-cl") {  // tools/estimate_tdla.h
     return RunTdlaEstimate({a.method, a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
                             a.elevation_mask_deg, a.init_pose, a.lio_window,
-                            a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map});
+                            a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
+                            a.doppler_ratio, a.map_offset});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -282,6 +285,13 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--vs-weight", a->vs_weight, "3dla*: multiplies the virtual-satellite balancing weight")
       ->capture_default_str();
   app->add_option("--nlos-map", a->nlos_map, "3dla-ne: corrected (pose graph) or drifted")
+      ->capture_default_str();
+  app->add_option("--doppler-ratio", a->doppler_ratio,
+                  "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")
+      ->capture_default_str();
+  app->add_option("--map-offset", a->map_offset,
+                  "3dla*: on = the GNSS sees the LIO map pose plus a random-walking offset; off = "
+                  "the map pose itself (the paper)")
       ->capture_default_str();
   app->add_option("--lio-max-duration", a->lio_max_duration_s, "lio: process only this many seconds (0: all)");
 }

@@ -197,6 +197,8 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.nlos.window_keyframes = in.pcm_window;
   req.window.vs.vs_weight = in.vs_weight;
   req.window.corrected_map = in.nlos_map != "drifted";
+  req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
+  req.window.map_offset = in.map_offset == "on";
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -214,6 +216,12 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
     return ReportError(BadInput("--nlos-map must be 'corrected' or 'drifted'"));
   }
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));
+  if (in.map_offset != "on" && in.map_offset != "off") {
+    return ReportError(BadInput("--map-offset must be 'on' or 'off'"));
+  }
+  if (!std::isfinite(in.doppler_ratio) || in.doppler_ratio <= 0) {
+    return ReportError(BadInput("--doppler-ratio must be > 0"));
+  }
   if (!std::isfinite(in.vs_weight) || in.vs_weight < 0) {
     return ReportError(BadInput("--vs-weight must be >= 0"));
   }

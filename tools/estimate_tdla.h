@@ -33,6 +33,8 @@ struct TdlaEstimateInputs {
   int pcm_window = 60;       // --pcm-window: keyframes of the NLOS point-cloud map (3dla-ne)
   double vs_weight = 1.0;    // --vs-weight (3dla methods)
   std::string nlos_map = "corrected";  // --nlos-map corrected | drifted (3dla-ne)
+  double doppler_ratio = 1.0;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
+  std::string map_offset = "on";  // --map-offset on | off (3dla methods)
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

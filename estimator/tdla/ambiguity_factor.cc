@@ -21,10 +21,28 @@ class AmbiguityFactor final : public ceres::SizedCostFunction<1, 1, 1> {
   double inv_sigma_;
 };
 
+class AmbiguityHold final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  AmbiguityHold(double fixed_cycles, double sigma_cycles)
+      : fixed_(fixed_cycles), inv_sigma_(1.0 / sigma_cycles) {}
+  bool Evaluate(double const* const* p, double* r, double** j) const override {
+    r[0] = (p[0][0] - fixed_) * inv_sigma_;
+    if (j != nullptr && j[0] != nullptr) j[0][0] = inv_sigma_;
+    return true;
+  }
+
+ private:
+  double fixed_, inv_sigma_;
+};
+
 }  // namespace
 
 ceres::CostFunction* CreateAmbiguityFactor(double sigma_cycles) {
   return new AmbiguityFactor(sigma_cycles);
+}
+
+ceres::CostFunction* CreateAmbiguityHoldFactor(double fixed_cycles, double sigma_cycles) {
+  return new AmbiguityHold(fixed_cycles, sigma_cycles);
 }
 
 }  // namespace canyon::tdla

@@ -1,6 +1,8 @@
 // Constant integer ambiguity factor between two epochs (the paper's eq. 15):
 //   r = (N_DD,t - N_DD,t-1) / sigma_N,   N in cycles, sigma_N = sigma_phase / lambda.
 // Analytic Jacobians (+1/sigma, -1/sigma). Blocks: N_t[1], N_t-1[1].
+// The hold prior of a validated fix (fix and hold, tdla_window.h): r = (N - n_fixed) / sigma,
+// one block N[1].
 #pragma once
 
 namespace ceres {
@@ -10,5 +12,6 @@ class CostFunction;
 namespace canyon::tdla {
 
 ceres::CostFunction* CreateAmbiguityFactor(double sigma_cycles);
+ceres::CostFunction* CreateAmbiguityHoldFactor(double fixed_cycles, double sigma_cycles);
 
 }  // namespace canyon::tdla

@@ -16,8 +16,9 @@ int BinOf(double elevation_rad) {
 
 }  // namespace
 
-Cn0Template::Cn0Template(double percentile, int min_samples)
-    : percentile_(std::clamp(percentile, 0.0, 100.0)), min_samples_(std::max(1, min_samples)) {
+Cn0Template::Cn0Template(double percentile, int min_samples, bool non_decreasing)
+    : percentile_(std::clamp(percentile, 0.0, 100.0)), min_samples_(std::max(1, min_samples)),
+      non_decreasing_(non_decreasing) {
   for (auto& h : hist_) h.assign(kCells, 0);
 }
 
@@ -43,15 +44,21 @@ std::optional<double> Cn0Template::BinValue(int bin) const {
 std::optional<double> Cn0Template::At(double elevation_rad) const {
   if (!std::isfinite(elevation_rad)) return std::nullopt;
   const int b = BinOf(elevation_rad);
-  for (int d = 0; d < kBins; ++d) {
+  std::optional<double> v;
+  for (int d = 0; d < kBins && !v; ++d) {
     for (int s : {-1, 1}) {
       const int k = b + s * d;
       if (k < 0 || k >= kBins) continue;
-      if (auto v = BinValue(k)) return v;
+      if ((v = BinValue(k))) break;
       if (d == 0) break;
     }
   }
-  return std::nullopt;
+  if (v && non_decreasing_) {
+    for (int k = 0; k < b; ++k) {
+      if (auto lower = BinValue(k)) v = std::max(*v, *lower);
+    }
+  }
+  return v;
 }
 
 }  // namespace canyon::tdla

@@ -6,25 +6,36 @@ namespace canyon::tdla {
 namespace {
 
 template <typename T>
-T DdGeometry(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1) {
-  const Eigen::Matrix<T, 3, 1> p = EnuToEcef(AntennaEnu(pose_k, pose_k1, m.link), m.link);
+T DdGeometry(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1, const T* offset) {
+  const Eigen::Matrix<T, 3, 1> p = EnuToEcef(AntennaWorldEnu(pose_k, pose_k1, offset, m.link), m.link);
   const T rs = ModelledRange(p, m.s.sat_ecef_m, m.s.rover_range_correction_m);
   const T rw = ModelledRange(p, m.w.sat_ecef_m, m.w.rover_range_correction_m);
   return (rs - T(m.s.base_range_m)) - (rw - T(m.w.base_range_m));
 }
 
 template <typename T>
-T Residual(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1, const T* amb) {
+T Residual(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1, const T* offset,
+           const T* amb) {
   const T lambda(m.wavelength_m);
-  return (lambda * T(m.dd_phase_cycles) - DdGeometry(m, pose_k, pose_k1) - lambda * amb[0]) /
-         T(m.sigma_m);
+  return (lambda * T(m.dd_phase_cycles) - DdGeometry(m, pose_k, pose_k1, offset) -
+          lambda * amb[0]) / T(m.sigma_m);
 }
 
 struct DdCarrierTwoPoses {
   explicit DdCarrierTwoPoses(const DdCarrierMeasurement& m) : m_(m) {}
   template <typename T>
   bool operator()(const T* pose_k, const T* pose_k1, const T* amb, T* r) const {
-    r[0] = Residual(m_, pose_k, pose_k1, amb);
+    r[0] = Residual(m_, pose_k, pose_k1, static_cast<const T*>(nullptr), amb);
+    return true;
+  }
+  DdCarrierMeasurement m_;
+};
+
+struct DdCarrierTwoPosesOffset {
+  explicit DdCarrierTwoPosesOffset(const DdCarrierMeasurement& m) : m_(m) {}
+  template <typename T>
+  bool operator()(const T* pose_k, const T* pose_k1, const T* offset, const T* amb, T* r) const {
+    r[0] = Residual(m_, pose_k, pose_k1, offset, amb);
     return true;
   }
   DdCarrierMeasurement m_;
@@ -34,7 +45,7 @@ struct DdCarrierOnePose {
   explicit DdCarrierOnePose(const DdCarrierMeasurement& m) : m_(m) {}
   template <typename T>
   bool operator()(const T* pose, const T* amb, T* r) const {
-    r[0] = Residual(m_, pose, pose, amb);
+    r[0] = Residual(m_, pose, pose, static_cast<const T*>(nullptr), amb);
     return true;
   }
   DdCarrierMeasurement m_;
@@ -49,14 +60,20 @@ ceres::CostFunction* CreateDdCarrierFactor(const DdCarrierMeasurement& m, bool s
   return new ceres::AutoDiffCostFunction<DdCarrierTwoPoses, 1, 7, 7, 1>(new DdCarrierTwoPoses(m));
 }
 
+ceres::CostFunction* CreateDdCarrierFactorWithOffset(const DdCarrierMeasurement& m) {
+  return new ceres::AutoDiffCostFunction<DdCarrierTwoPosesOffset, 1, 7, 7, 3, 1>(
+      new DdCarrierTwoPosesOffset(m));
+}
+
 double DdCarrierResidual(const DdCarrierMeasurement& m, const double* pose_k,
-                         const double* pose_k1, double ambiguity_cycles) {
-  return Residual(m, pose_k, pose_k1, &ambiguity_cycles);
+                         const double* pose_k1, double ambiguity_cycles,
+                         const double* offset_enu_m) {
+  return Residual(m, pose_k, pose_k1, offset_enu_m, &ambiguity_cycles);
 }
 
 double DdCarrierAmbiguityAt(const DdCarrierMeasurement& m, const double* pose_k,
-                            const double* pose_k1) {
-  return m.dd_phase_cycles - DdGeometry(m, pose_k, pose_k1) / m.wavelength_m;
+                            const double* pose_k1, const double* offset_enu_m) {
+  return m.dd_phase_cycles - DdGeometry(m, pose_k, pose_k1, offset_enu_m) / m.wavelength_m;
 }
 
 }  // namespace canyon::tdla

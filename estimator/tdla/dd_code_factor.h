@@ -5,7 +5,8 @@
 //   r_r^x = |p^x - p_r,t^EC| + Sagnac + c_x,   p_r,t^EC from interpolated_antenna.h,
 // with c_x the rest of the modelled rover range (-c dt^x + troposphere), constant in the
 // factor, and r_e^x the modelled base ranges. Parameter blocks: pose_k[7], pose_k+1[7], or one
-// pose[7] (the epoch at a keyframe). Ceres stays in dd_code_factor.cc.
+// pose[7] (the epoch at a keyframe); with the map offset (interpolated_antenna.h) a third
+// block offset_enu_m[3] is added to the antenna. Ceres stays in dd_code_factor.cc.
 #pragma once
 
 #include <Eigen/Core>
@@ -33,8 +34,11 @@ struct DdCodeMeasurement {
 
 // Two pose blocks (k, k+1) or, with `single_pose`, one block (alpha must then be 0).
 ceres::CostFunction* CreateDdCodeFactor(const DdCodeMeasurement& m, bool single_pose = false);
+// Blocks pose_k[7], pose_k+1[7], offset_enu_m[3] (the map-to-world offset).
+ceres::CostFunction* CreateDdCodeFactorWithOffset(const DdCodeMeasurement& m);
 
-// The same residual without Ceres (for tests and diagnostics).
-double DdCodeResidual(const DdCodeMeasurement& m, const double* pose_k, const double* pose_k1);
+// The same residual without Ceres (for tests and diagnostics); offset nullptr = zero.
+double DdCodeResidual(const DdCodeMeasurement& m, const double* pose_k, const double* pose_k1,
+                      const double* offset_enu_m = nullptr);
 
 }  // namespace canyon::tdla

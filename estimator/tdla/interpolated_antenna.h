@@ -43,6 +43,17 @@ Eigen::Matrix<T, 3, 1> AntennaEnu(const T* pose_k, const T* pose_k1, const Epoch
   return p + q * link.lever_arm_body_m.cast<T>();
 }
 
+// The antenna in the world (GNSS) frame: the poses live in the LIO's map frame, which drifts
+// from the world by the slowly varying map offset delta (ENU, m): p_world = p_map + delta.
+// `offset` nullptr = no offset state (delta = 0).
+template <typename T>
+Eigen::Matrix<T, 3, 1> AntennaWorldEnu(const T* pose_k, const T* pose_k1, const T* offset,
+                                       const EpochLink& link) {
+  Eigen::Matrix<T, 3, 1> p = AntennaEnu(pose_k, pose_k1, link);
+  if (offset != nullptr) p += Eigen::Map<const Eigen::Matrix<T, 3, 1>>(offset);
+  return p;
+}
+
 template <typename T>
 Eigen::Matrix<T, 3, 1> EnuToEcef(const Eigen::Matrix<T, 3, 1>& p_enu, const EpochLink& link) {
   return link.R_enu_to_ecef.cast<T>() * p_enu + link.origin_ecef_m.cast<T>();

@@ -68,6 +68,7 @@ struct NlosMapOptions {
   double cn0_only_margin_db = 10.0;
   double cn0_template_percentile = 75.0;
   int cn0_template_min_samples = 20;
+  bool cn0_template_non_decreasing = true;  // a bin's template >= every lower bin's
   bool IsValid(std::string* why) const;
 };
 

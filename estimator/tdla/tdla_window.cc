@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -21,6 +22,7 @@
 #include "estimator/tdla/dd_code_factor.h"
 #include "estimator/tdla/doppler_factor.h"
 #include "estimator/tdla/gnss_weights.h"
+#include "estimator/tdla/map_offset_factor.h"
 #include "estimator/tdla/nlos_map.h"
 #include "estimator/tdla/pose_graph.h"
 #include "estimator/tdla/td_slip_detector.h"
@@ -56,12 +58,16 @@ struct Amb {
   int sat_obs = -1, master_obs = -1;
   int res_index = -1;      // its carrier residual in Epoch::res
   bool outlier = false;    // post-fit residual above max_phase_residual_m
+  double cn0_deficit_db = 0.0;  // C/N0 below the line-of-sight template (worse of s and w)
+  Amb* linked_to = nullptr;     // the previous kept epoch's block of the same pair (15)
+  bool held = false;            // a fix-and-hold prior is on this block
   DdCarrierMeasurement m;
 };
 
 struct Epoch {
   GpsTime t;
   double *pose_k = nullptr, *pose_k1 = nullptr;
+  double* offset = nullptr;  // the frame's map offset (nullptr: no offset state)
   std::vector<std::unique_ptr<Amb>> ambs;
   double drift = 0.0;
   bool has_drift = false;
@@ -76,9 +82,14 @@ struct Epoch {
 
 struct FrameRec {
   int64_t id = -1;
+  GpsTime t;
   double* pose = nullptr;
+  std::array<double, 3> offset{0.0, 0.0, 0.0};  // map offset delta (ENU, m): world = map + delta
   std::vector<std::unique_ptr<Epoch>> epochs;
   std::vector<Residual> vs;
+  std::vector<Residual> offset_res;  // random walk from the previous keyframe's delta, or prior
+  std::vector<Residual> holds;       // fix-and-hold priors on this frame's ambiguity blocks
+  std::vector<std::pair<Amb*, double>> fixed;  // the validated integers of the frame's epoch
   TdlaFrameOutput out;
 };
 
@@ -116,6 +127,14 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(max_phase_residual_m > 0)) return fail("max_phase_residual_m must be > 0");
   if (!(carrier_suspect_s >= 0)) return fail("carrier_suspect_s must be >= 0");
   if (nlos_map_batch_keyframes < 1) return fail("nlos_map_batch_keyframes must be >= 1");
+  if (!(map_offset_rw_m_per_sqrt_s >= 0)) return fail("map_offset_rw_m_per_sqrt_s must be >= 0");
+  if (!(map_offset_rw_m_per_sqrt_m >= 0)) return fail("map_offset_rw_m_per_sqrt_m must be >= 0");
+  if (!(map_offset_prior_sigma_m > 0)) return fail("map_offset_prior_sigma_m must be > 0");
+  if (!(fix_max_cn0_deficit_db > 0)) return fail("fix_max_cn0_deficit_db must be > 0");
+  if (!(hold_sigma_cycles >= 0)) return fail("hold_sigma_cycles must be >= 0");
+  if (min_epoch_code_pairs < 0) return fail("min_epoch_code_pairs must be >= 0");
+  if (!(min_success_rate >= 0 && min_success_rate < 1)) return fail("min_success_rate in [0, 1)");
+  if (!(max_adop_cycles > 0)) return fail("max_adop_cycles must be > 0");
   return true;
 }
 
@@ -154,6 +173,13 @@ struct TdlaWindow::Impl {
   // frame must still break the link of the next kept one.
   std::set<int> slipped_since_keyframe;
   Cn0Template cn0_template;
+  // Every satellite's C/N0, the template until the map-clear one has samples (the start of a
+  // run, before the NLOS map has keyframes).
+  Cn0Template cn0_provisional;
+  std::optional<double> LosCn0(double elevation_rad) const {
+    std::optional<double> v = cn0_template.At(elevation_rad);
+    return v ? v : cn0_provisional.At(elevation_rad);
+  }
   std::vector<TdlaFrameOutput> outputs;
   struct PendingKeyframe {
     int64_t id;
@@ -173,7 +199,10 @@ struct TdlaWindow::Impl {
        std::vector<std::pair<GpsTime, Eigen::Vector3d>> g)
       : o(opt), frame(f), lever(l), extrinsic(ex), epochs(std::move(ep)), eph(e), plan(rh, bh),
         p_base(pb), gyro(std::move(g)), slips(opt.slips), map(opt.nlos), graph(opt.graph, l),
-        cn0_template(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples) {
+        cn0_template(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples,
+                     opt.nlos.cn0_template_non_decreasing),
+        cn0_provisional(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples,
+                        opt.nlos.cn0_template_non_decreasing) {
     vs_extrinsic.q_body_lidar = Eigen::Quaterniond(ex.R_lidar_to_body).normalized();
     vs_extrinsic.t_body_lidar_m = ex.p_lidar_in_body_m;
     rtk.elevation_mask_deg = o.elevation_mask_deg;
@@ -197,7 +226,25 @@ struct TdlaWindow::Impl {
   }
 
   std::unique_ptr<Epoch> Prepare(const lio::WindowFrame& kf, const lio::WindowFrame& c,
-                                 const GnssEpochInput& in, TdlaStats* st);
+                                 double* offset, const GnssEpochInput& in, TdlaStats* st);
+  // A new frame record; its map offset starts at `offset0`.
+  std::unique_ptr<FrameRec> NewFrame(const lio::WindowFrame& f, const std::array<double, 3>& offset0) {
+    auto r = std::make_unique<FrameRec>();
+    r->id = f.id;
+    r->t = f.t;
+    r->pose = f.pose;
+    r->offset = offset0;
+    r->out.time = f.t;
+    r->out.frame_id = f.id;
+    return r;
+  }
+  // The antenna in the world frame (map pose + the frame's offset), alpha = 1.
+  Eigen::Vector3d FrameAntennaWorld(const double* pose, const double* offset) const {
+    EpochLink l1;
+    l1.alpha = 1.0;
+    l1.lever_arm_body_m = lever;
+    return AntennaWorldEnu<double>(pose, pose, o.map_offset ? offset : nullptr, l1);
+  }
   void Solved(ceres::Problem* problem, TdlaStats* st);
 };
 
@@ -214,7 +261,7 @@ TdlaWindow::TdlaWindow(const TdlaWindowOptions& options, const LocalFrame& frame
 TdlaWindow::~TdlaWindow() = default;
 
 std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
-                                                 const lio::WindowFrame& c,
+                                                 const lio::WindowFrame& c, double* offset,
                                                  const GnssEpochInput& in, TdlaStats* st) {
   ++st->epochs;
   if (in.base == nullptr) {
@@ -237,7 +284,8 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   ep->link.alpha = alpha_at(in.rover->time);
   ep->pose_k = kf.pose;
   ep->pose_k1 = c.pose;
-  Eigen::Vector3d p_enu = AntennaEnu<double>(kf.pose, c.pose, ep->link);
+  ep->offset = o.map_offset ? offset : nullptr;
+  Eigen::Vector3d p_enu = AntennaWorldEnu<double>(kf.pose, c.pose, ep->offset, ep->link);
   UpdateRover(frame.EnuToEcef(p_enu), rtk, &e);
   // Reception time = tag - receiver clock (median of code minus modelled range).
   std::vector<double> clk;
@@ -249,8 +297,11 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   const double dt_r = clk.size() >= 3 ? Median(clk) : 0.0;
   ep->t = in.rover->time.PlusSeconds(std::abs(dt_r) < 1e-2 ? -dt_r : 0.0);
   ep->link.alpha = alpha_at(ep->t);
-  p_enu = AntennaEnu<double>(kf.pose, c.pose, ep->link);
+  p_enu = AntennaWorldEnu<double>(kf.pose, c.pose, ep->offset, ep->link);
   const Eigen::Vector3d p_ecef = frame.EnuToEcef(p_enu);
+  // The NLOS map's frame: the world (graph poses) when corrected, else the LIO's map.
+  const Eigen::Vector3d p_map_enu =
+      o.corrected_map ? p_enu : AntennaEnu<double>(kf.pose, c.pose, ep->link);
   UpdateRover(p_ecef, rtk, &e);
   const int n = static_cast<int>(e.obs.size());
 
@@ -268,6 +319,28 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   // NLOS exclusion on the point-cloud map.
   auto t0 = Clock::now();
   std::vector<bool> nlos(n, false);
+  {
+    std::set<SatId> seen;
+    for (int i = 0; i < n; ++i) {
+      if (e.obs[i].elevation_rad > 0 && seen.insert(e.obs[i].sat).second) {
+        cn0_provisional.Add(e.obs[i].elevation_rad, Cn0Of(*in.rover, e.obs[i]));
+      }
+    }
+  }
+  if (o.nlos_exclusion && map.NumKeyframes() == 0 && o.nlos.cn0_only_margin_db > 0) {
+    // No map yet (the first keyframes): the C/N0 alone, against the provisional template.
+    std::set<SatId> done;
+    for (int i = 0; i < n; ++i) {
+      const double el = e.obs[i].elevation_rad;
+      const std::optional<double> los_cn0 = LosCn0(el);
+      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+      nlos[i] = el > 0 && los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+      if (nlos[i] && done.insert(e.obs[i].sat).second) {
+        ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
+        ++ep->nlos;
+      }
+    }
+  }
   if (o.nlos_exclusion && map.NumKeyframes() > 0) {
     // Every tracked satellite is classified, also those below the elevation mask (flagged in
     // satellites.csv; the mask leaves them out of the solution anyway).
@@ -277,7 +350,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       auto it = blocked.find(e.obs[i].sat);
       if (it == blocked.end()) {
         const double el = e.obs[i].elevation_rad;
-        const LosClass c = map.Classify(p_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
+        const LosClass c = map.Classify(p_map_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
         const double cn0 = Cn0Of(*in.rover, e.obs[i]);
         bool b = c == LosClass::kBlocked;
         if (c == LosClass::kClear) cn0_template.Add(el, cn0);
@@ -363,15 +436,20 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     m.w = dsat[p.master];
     m.dd_code_m = s.sd_code_m() - w.sd_code_m();
     m.sigma_m = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], 1.0).code_m;
-    const double v = DdCodeResidual(m, kf.pose, c.pose) * m.sigma_m;
+    const double v = DdCodeResidual(m, kf.pose, c.pose, ep->offset) * m.sigma_m;
     if (!std::isfinite(v) || std::abs(v) > o.max_code_innovation_m) {
       ++st->code_gated;
       continue;
     }
     Residual r;
-    r.cost.reset(CreateDdCodeFactor(m));
+    if (ep->offset != nullptr) {
+      r.cost.reset(CreateDdCodeFactorWithOffset(m));
+      r.blocks = {kf.pose, c.pose, ep->offset};
+    } else {
+      r.cost.reset(CreateDdCodeFactor(m));
+      r.blocks = {kf.pose, c.pose};
+    }
     r.loss = &huber;
-    r.blocks = {kf.pose, c.pose};
     ep->res.push_back(std::move(r));
     ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);
     ++ep->code_pairs;
@@ -385,6 +463,15 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     if (std::abs(s.wavelength_m - w.wavelength_m) > 1e-9) continue;
     auto a = std::make_unique<Amb>();
     a->key = {s.sat.Index(), w.sat.Index(), s.frequency};
+    for (int i : {p.sat, p.master}) {
+      // The map-clear template only: the provisional one (every satellite) sits lower.
+      const std::optional<double> los_cn0 = cn0_template.At(e.obs[i].elevation_rad);
+      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+      if (!std::isfinite(cn0)) continue;  // not reported: no evidence either way
+      // Before any template (the first epochs) a signal cannot be judged: not fixed yet.
+      a->cn0_deficit_db = std::max(a->cn0_deficit_db,
+                                   los_cn0 ? *los_cn0 - cn0 : std::numeric_limits<double>::infinity());
+    }
     a->sat_obs = p.sat;
     a->master_obs = p.master;
     DdCarrierMeasurement& m = a->m;
@@ -398,14 +485,20 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     auto last = last_amb.find(a->key);
     const bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s &&
                       !slip[p.sat] && !slip[p.master];
-    a->value = link ? last->second.amb->value : DdCarrierAmbiguityAt(m, kf.pose, c.pose);
+    a->value = link ? last->second.amb->value : DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
     Residual r;
-    r.cost.reset(CreateDdCarrierFactor(m));
+    if (ep->offset != nullptr) {
+      r.cost.reset(CreateDdCarrierFactorWithOffset(m));
+      r.blocks = {kf.pose, c.pose, ep->offset, &a->value};
+    } else {
+      r.cost.reset(CreateDdCarrierFactor(m));
+      r.blocks = {kf.pose, c.pose, &a->value};
+    }
     r.loss = &phase_huber;
-    r.blocks = {kf.pose, c.pose, &a->value};
     a->res_index = static_cast<int>(ep->res.size());
     ep->res.push_back(std::move(r));
     if (link) {
+      a->linked_to = last->second.amb;
       Residual l;
       l.loss = &phase_huber;
       l.cost.reset(CreateAmbiguityFactor(sig.ambiguity_cycles));
@@ -461,6 +554,15 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       }
     }
   }
+  if (ep->code_pairs < o.min_epoch_code_pairs) {
+    // Too few satellites to see an outlier among them: with the map offset free to follow
+    // them, one reflected code would move the solution. The epoch is left to the LIO.
+    ep->res.clear();
+    ep->ambs.clear();
+    ep->has_drift = false;
+    ep->real_information = 0.0;
+    for (RtkSatRecord& r : ep->sats) r.used = false;
+  }
   if (ep->code_pairs < 3) ++st->epochs_few_sats;
   ++st->epochs_attached;
   return ep;
@@ -470,18 +572,28 @@ void TdlaWindow::BeginFrame(const std::vector<lio::WindowFrame>& window,
                             const lio::WindowFrame& current) {
   Impl& m = *impl_;
   const auto t0 = Clock::now();
-  m.cur = std::make_unique<FrameRec>();
-  m.cur->id = current.id;
-  m.cur->pose = current.pose;
-  m.cur->out.time = current.t;
-  m.cur->out.frame_id = current.id;
-  if (window.empty()) return;
+  if (window.empty()) {
+    m.cur = m.NewFrame(current, {0.0, 0.0, 0.0});
+    return;
+  }
   const lio::WindowFrame& kf = window.back();
+  auto prev = m.frames.find(kf.id);
+  m.cur = m.NewFrame(current, prev != m.frames.end() ? prev->second->offset : std::array<double, 3>{});
+  if (m.o.map_offset && prev != m.frames.end()) {
+    Residual r;
+    const double distance_m = (Eigen::Map<const Eigen::Vector3d>(current.pose) -
+                               Eigen::Map<const Eigen::Vector3d>(kf.pose)).norm();
+    r.cost.reset(CreateMapOffsetRandomWalkFactor(
+        MapOffsetStepSigmaM(m.o.map_offset_rw_m_per_sqrt_s, current.t - kf.t,
+                            m.o.map_offset_rw_m_per_sqrt_m, distance_m)));
+    r.blocks = {prev->second->offset.data(), m.cur->offset.data()};
+    m.cur->offset_res.push_back(std::move(r));
+  }
   while (m.next_epoch < m.epochs.size() &&
          m.epochs[m.next_epoch].rover->time - current.t <= kEpochToleranceS) {
     const GnssEpochInput& in = m.epochs[m.next_epoch++];
     if (in.rover->time - kf.t < -kEpochToleranceS) continue;  // before the window
-    auto ep = m.Prepare(kf, current, in, &stats_);
+    auto ep = m.Prepare(kf, current, m.cur->offset.data(), in, &stats_);
     if (ep) m.cur->epochs.push_back(std::move(ep));
   }
   stats_.gnss_prep_s += Since(t0) ;
@@ -528,6 +640,12 @@ void TdlaWindow::AddToProblem(ceres::Problem* problem, const std::vector<lio::Wi
     if (r.vs) m.vs_ids.insert(id);
   };
   auto add_frame = [&](FrameRec& f) {
+    if (m.o.map_offset) problem->AddParameterBlock(f.offset.data(), 3);
+    for (Residual& r : f.offset_res) add(r);
+    for (auto& ep : f.epochs) {
+      for (auto& a : ep->ambs) problem->AddParameterBlock(&a->value, 1);
+    }
+    for (Residual& r : f.holds) add(r);
     for (auto& ep : f.epochs) {
       for (auto& a : ep->ambs) problem->AddParameterBlock(&a->value, 1);
       if (ep->has_drift) problem->AddParameterBlock(&ep->drift, 1);
@@ -543,10 +661,7 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   TdlaFrameOutput& out = cur->out;
   Epoch* ep = cur->epochs.empty() ? nullptr : cur->epochs.back().get();
   // Frame antenna from the solved pose (the frame's own time: alpha = 1).
-  EpochLink l1;
-  l1.alpha = 1.0;
-  l1.lever_arm_body_m = lever;
-  out.p_antenna_enu_m = AntennaEnu<double>(cur->pose, cur->pose, l1);
+  out.p_antenna_enu_m = FrameAntennaWorld(cur->pose, cur->offset.data());
   out.quality = RtkQuality::kSingle;
   if (ep == nullptr) return;
   out.has_gnss = true;
@@ -592,21 +707,27 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   std::map<const double*, int> col;
   for (size_t k = 0; k < blocks.size(); ++k) col[blocks[k]] = wi->block_offset[k];
   const int pcol = col.count(cur->pose) ? col[cur->pose] : -1;
+  const int ocol = o.map_offset && col.count(cur->offset.data()) ? col[cur->offset.data()] : -1;
   const Eigen::MatrixXd& H = wi->H;
-  // Position covariance of the frame (its translation columns).
+  // Position covariance of the frame: of its world position, translation (+ map offset).
   if (pcol >= 0) {
     Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
     if (ldlt.info() == Eigen::Success) {
       Eigen::MatrixXd E = Eigen::MatrixXd::Zero(H.rows(), 3);
-      for (int k = 0; k < 3; ++k) E(pcol + k, k) = 1.0;
-      const Eigen::MatrixXd X = ldlt.solve(E);
-      for (int k = 0; k < 3; ++k) out.sigma_enu_m(k) = std::sqrt(std::max(0.0, X(pcol + k, k)));
+      for (int k = 0; k < 3; ++k) {
+        E(pcol + k, k) = 1.0;
+        if (ocol >= 0) E(ocol + k, k) = 1.0;
+      }
+      const Eigen::MatrixXd C = E.transpose() * ldlt.solve(E);
+      for (int k = 0; k < 3; ++k) out.sigma_enu_m(k) = std::sqrt(std::max(0.0, C(k, k)));
     }
   }
   if (!out.sigma_enu_m.allFinite() || out.sigma_enu_m.maxCoeff() <= 0) out.sigma_enu_m.setConstant(1.0);
   std::vector<Amb*> fixable;
   for (auto& am : ep->ambs) {
-    if (!am->outlier) fixable.push_back(am.get());
+    // Partial fixing: a pair with a weak signal (an NLOS the map missed has its excess path in
+    // the float ambiguity) stays float.
+    if (!am->outlier && am->cn0_deficit_db <= o.fix_max_cn0_deficit_db) fixable.push_back(am.get());
   }
   if (static_cast<int>(fixable.size()) < o.min_fix_ambiguities) return;
   std::vector<int> amb_cols;
@@ -640,6 +761,14 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
       out.adop_no_vs_cycles = out.adop_cycles;
     }
   }
+  // The ratio test alone passes weak models (few ambiguities, ADOP near a cycle after an
+  // outage): a fix also needs the ADOP below max_adop_cycles and the bootstrapped success rate
+  // (Teunissen 1998) at least min_success_rate.
+  if (fix->fixed && (fix->success_rate_bootstrap < o.min_success_rate ||
+                     fix->adop_cycles > o.max_adop_cycles)) {
+    ++st->fixes_rejected;
+    return;
+  }
   if (!fix->fixed || pcol < 0) return;
   // The fixed solution: the frame's and the keyframe's positions conditioned on the integers;
   // rejected when a DD carrier residual stays above the threshold.
@@ -655,11 +784,16 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
     return p;
   };
   const std::array<double, 7> pk = shifted(ep->pose_k), pc = shifted(cur->pose);
+  std::array<double, 3> off = cur->offset;
+  if (ocol >= 0) {
+    for (int k = 0; k < 3; ++k) off[k] += fix->dx(xpos[ocol + k]);
+  }
+  const double* offp = ep->offset != nullptr ? off.data() : nullptr;
   double worst = 0.0;
   for (size_t k = 0; k < fixable.size(); ++k) {
     const Amb& am = *fixable[k];
     const double r = DdCarrierResidual(am.m, pk.data(), pc.data(),
-                                       static_cast<double>(fix->integers(static_cast<int>(k))));
+                                       static_cast<double>(fix->integers(static_cast<int>(k))), offp);
     worst = std::max(worst, std::abs(r * am.m.sigma_m / am.m.wavelength_m));
   }
   if (!(worst <= o.max_fixed_phase_residual_cycles)) {
@@ -668,7 +802,10 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   }
   ++st->fixes;
   out.quality = RtkQuality::kFix;
-  out.p_antenna_enu_m = AntennaEnu<double>(pc.data(), pc.data(), l1);
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    cur->fixed.emplace_back(fixable[k], static_cast<double>(fix->integers(static_cast<int>(k))));
+  }
+  out.p_antenna_enu_m = FrameAntennaWorld(pc.data(), off.data());
   std::map<SatId, size_t> rec;
   for (size_t k = 0; k < out.sats.size(); ++k) rec[out.sats[k].sat] = k;
   for (size_t k = 0; k < fixable.size(); ++k) {
@@ -689,7 +826,8 @@ void TdlaWindow::AfterSolve(ceres::Problem* problem, const std::vector<lio::Wind
   // The triple difference of the next epoch refers to the solved position.
   if (!m.cur->epochs.empty() && m.o.lidar_slip_detection) {
     Epoch& ep = *m.cur->epochs.back();
-    const Eigen::Vector3d p = m.frame.EnuToEcef(AntennaEnu<double>(ep.pose_k, ep.pose_k1, ep.link));
+    const Eigen::Vector3d p =
+        m.frame.EnuToEcef(AntennaWorldEnu<double>(ep.pose_k, ep.pose_k1, ep.offset, ep.link));
     size_t j = 0;
     for (size_t i = 0; i < ep.sd.obs.size() && j < ep.td.size(); ++i) {
       const SdObservation& s = ep.sd.obs[i];
@@ -705,18 +843,39 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
                           const std::vector<Eigen::Vector3d>& points_lidar) {
   Impl& m = *impl_;
   if (!m.cur || m.cur->id != current.id) {  // the first frame: no solve, no GNSS
-    m.cur = std::make_unique<FrameRec>();
-    m.cur->id = current.id;
-    m.cur->pose = current.pose;
-    m.cur->out.time = current.t;
-    m.cur->out.frame_id = current.id;
-    EpochLink l1;
-    l1.alpha = 1.0;
-    l1.lever_arm_body_m = m.lever;
-    m.cur->out.p_antenna_enu_m = AntennaEnu<double>(current.pose, current.pose, l1);
+    m.cur = m.NewFrame(current, {0.0, 0.0, 0.0});
+    m.cur->out.p_antenna_enu_m = m.FrameAntennaWorld(current.pose, m.cur->offset.data());
+    if (m.o.map_offset) {  // the initial pose's uncertainty in the world frame
+      Residual r;
+      r.cost.reset(CreateMapOffsetPriorFactor(Eigen::Vector3d::Zero(), m.o.map_offset_prior_sigma_m));
+      r.blocks = {m.cur->offset.data()};
+      m.cur->offset_res.push_back(std::move(r));
+    }
   }
   TdlaFrameOutput& out = m.cur->out;
   out.keyframe = keyframe;
+  // Fix and hold: the validated integers become priors on the ambiguity blocks that stay in
+  // the window: this keyframe's own, or (a dropped frame) the linked blocks of the last one.
+  if (m.o.hold_sigma_cycles > 0) {
+    for (auto& [a, n] : m.cur->fixed) {
+      Amb* target = keyframe ? a : a->linked_to;
+      if (target == nullptr || target->held) continue;
+      FrameRec* owner = keyframe ? m.cur.get() : nullptr;
+      for (auto& [id, f] : m.frames) {
+        for (auto& ep : f->epochs) {
+          for (auto& b : ep->ambs) {
+            if (b.get() == target) owner = f.get();
+          }
+        }
+      }
+      if (owner == nullptr) continue;
+      Residual r;
+      r.cost.reset(CreateAmbiguityHoldFactor(n, m.o.hold_sigma_cycles));
+      r.blocks = {&target->value};
+      owner->holds.push_back(std::move(r));
+      target->held = true;
+    }
+  }
   if (keyframe) {
     m.slipped_since_keyframe.clear();
     for (auto& ep : m.cur->epochs) {
@@ -764,7 +923,11 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
     stats_.nlos_s += Since(t0);
     // Global pose graph: the LIO pose with the fixed / float antenna as a prior.
     t0 = Clock::now();
-    m.graph.AddKeyframe(current.id, pose);
+    // The graph's node starts at the window's world pose (map pose + map offset): its relative
+    // edges then carry the LIO motion and the offset's slow change, its priors agree with it.
+    MapPose world = pose;
+    if (m.o.map_offset) world.p_enu_m += Eigen::Map<const Eigen::Vector3d>(m.cur->offset.data());
+    m.graph.AddKeyframe(current.id, world);
     bool prior = false;
     if (out.quality == RtkQuality::kFix) {
       prior = m.graph.AddGnssPrior(current.id, out.p_antenna_enu_m,
@@ -803,6 +966,10 @@ void TdlaWindow::Marginalize(const lio::WindowFrame& oldest, lio::Marginalizatio
   std::set<const double*> d(drop->begin(), drop->end());
   auto it = m.frames.find(oldest.id);
   if (it != m.frames.end()) {
+    if (m.o.map_offset) {
+      d.insert(it->second->offset.data());
+      drop->push_back(it->second->offset.data());
+    }
     for (auto& ep : it->second->epochs) {
       for (auto& a : ep->ambs) {
         d.insert(&a->value);
@@ -824,6 +991,8 @@ void TdlaWindow::Marginalize(const lio::WindowFrame& oldest, lio::Marginalizatio
       for (Residual& r : ep->res) hand(r);
     }
     for (Residual& r : f->vs) hand(r);
+    for (Residual& r : f->offset_res) hand(r);
+    for (Residual& r : f->holds) hand(r);
   }
 }
 
@@ -836,6 +1005,10 @@ void TdlaWindow::OnMarginalized(const lio::WindowFrame& oldest, bool ok) {
     }
     if (ok) std::erase_if(f->vs, [](const Residual& r) { return r.pending; });
     for (Residual& r : f->vs) r.pending = false;
+    if (ok) std::erase_if(f->offset_res, [](const Residual& r) { return r.pending; });
+    for (Residual& r : f->offset_res) r.pending = false;
+    if (ok) std::erase_if(f->holds, [](const Residual& r) { return r.pending; });
+    for (Residual& r : f->holds) r.pending = false;
   }
   if (!ok) return;
   std::erase_if(m.last_amb, [&](const auto& kv) { return kv.second.frame == oldest.id; });

@@ -53,10 +53,25 @@ struct TdlaWindowOptions {
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
   int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
   double ratio_threshold = 3.0;
+  double min_success_rate = 0.0;  // bootstrapped success rate a fix needs beside the ratio
+  double max_adop_cycles = 0.5;   // and the ADOP of its ambiguities at most this
   double max_fixed_phase_residual_cycles = 0.25;
   double max_phase_residual_m = 0.03;   // post-fit DD carrier above: outlier (NLOS / slip)
   double carrier_suspect_s = 1.0;       // an outlier's satellite loses its carrier this long
-  int nlos_map_batch_keyframes = 5;     // keyframes added to the NLOS map together  // a fix whose DD carrier residuals exceed: rejected
+  int nlos_map_batch_keyframes = 5;     // keyframes added to the NLOS map together
+  // Map offset (map_offset_factor.h): the GNSS sees map pose + delta, delta a random walk.
+  bool map_offset = true;
+  double map_offset_rw_m_per_sqrt_s = 0.01;  // random walk in time
+  double map_offset_rw_m_per_sqrt_m = 0.1;   // and in distance travelled
+  double map_offset_prior_sigma_m = 0.1;  // delta of the first frame (the initial pose's error)
+  // Pairs whose C/N0 (satellite or master) is further below the line-of-sight template than
+  // this stay float (partial fixing).
+  double fix_max_cn0_deficit_db = 5.0;
+  // Fix and hold: a validated fix's integers become priors (this sigma, cycles) on the
+  // ambiguity chain; 0 = off (each fix stands alone).
+  double hold_sigma_cycles = 0.02;
+  // An epoch with fewer DD code pairs than this adds no GNSS factor (the LIO carries it).
+  int min_epoch_code_pairs = 4;
   int graph_window_nodes = 100;         // pose graph: newest nodes optimised per keyframe
   bool IsValid(std::string* why) const;
 };

@@ -31,5 +31,22 @@ TEST(Cn0Template, PercentileOfTheBinAndNearestFilledBin) {
   EXPECT_FALSE(t.At(std::nan("")).has_value());
 }
 
+TEST(Cn0Template, NonDecreasingWithElevation) {
+  // 30-40 deg holds 40 line-of-sight signals at 38 dB-Hz; 40-50 deg holds 10 at 38 and 30 at
+  // 29 (an NLOS signal the map finds clear): its own 75th percentile is 29.
+  Cn0Template plain(75.0, 20), mono(75.0, 20, true);
+  for (Cn0Template* t : {&plain, &mono}) {
+    for (int i = 0; i < 40; ++i) t->Add(35 * kDeg, 38.0);
+    for (int i = 0; i < 10; ++i) t->Add(45 * kDeg, 38.0);
+    for (int i = 0; i < 30; ++i) t->Add(45 * kDeg, 29.0);
+  }
+  EXPECT_NEAR(*plain.At(45 * kDeg), 29.0, 0.25);
+  EXPECT_NEAR(*mono.At(45 * kDeg), 38.0, 0.25);  // at least the 30-40 deg bin
+  EXPECT_NEAR(*mono.At(35 * kDeg), 38.0, 0.25);
+  // Lower bins are not raised by higher ones.
+  for (int i = 0; i < 20; ++i) mono.Add(15 * kDeg, 25.0);
+  EXPECT_NEAR(*mono.At(15 * kDeg), 25.0, 0.25);
+}
+
 }  // namespace
 }  // namespace canyon::tdla

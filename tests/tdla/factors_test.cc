@@ -10,6 +10,7 @@
 #include "estimator/tdla/dd_carrier_factor.h"
 #include "estimator/tdla/dd_code_factor.h"
 #include "estimator/tdla/doppler_factor.h"
+#include "estimator/tdla/map_offset_factor.h"
 #include "estimator/tdla/virtual_satellite_factor.h"
 #include "tests/tdla/tdla_test_util.h"
 
@@ -39,6 +40,19 @@ DdCodeMeasurement CodeAt(const Eigen::Vector3d& ant_ecef, double alpha, const Ei
   m.dd_code_m = (Range(ant_ecef, m.s.sat_ecef_m) + 12.5 - m.s.base_range_m) -
                 (Range(ant_ecef, m.w.sat_ecef_m) - 3.0 - m.w.base_range_m);
   m.sigma_m = 1.0;
+  return m;
+}
+
+// A DD carrier on the code measurement's geometry.
+DdCarrierMeasurement CarrierOn(const DdCodeMeasurement& geo, double lambda, double sigma_m,
+                               double dd_phase_cycles) {
+  DdCarrierMeasurement m;
+  m.link = geo.link;
+  m.s = geo.s;
+  m.w = geo.w;
+  m.wavelength_m = lambda;
+  m.sigma_m = sigma_m;
+  m.dd_phase_cycles = dd_phase_cycles;
   return m;
 }
 
@@ -99,13 +113,7 @@ TEST(DdCarrierFactor, AmbiguityInCyclesAndJacobians) {
   const Eigen::Vector3d ant = TestFrame().EnuToEcef(Eigen::Vector3d(7, -3, 2) +
                                                     Eigen::Vector3d(0.0, 0.1, 0.9));
   const DdCodeMeasurement geo = CodeAt(ant, 0.0, lever);
-  DdCarrierMeasurement m;
-  m.link = geo.link;
-  m.s = geo.s;
-  m.w = geo.w;
-  m.wavelength_m = lambda;
-  m.sigma_m = 0.01;
-  m.dd_phase_cycles = geo.dd_code_m / lambda + 17.0;  // N_DD = 17 cycles
+  DdCarrierMeasurement m = CarrierOn(geo, lambda, 0.01, geo.dd_code_m / lambda + 17.0);  // N_DD 17
   auto p = Pose(Eigen::Vector3d(7, -3, 2), 0.0);
   EXPECT_NEAR(DdCarrierResidual(m, p.data(), p.data(), 17.0), 0.0, 1e-5);
   EXPECT_NEAR(DdCarrierResidual(m, p.data(), p.data(), 18.0), -lambda / 0.01, 1e-4);
@@ -166,6 +174,73 @@ TEST(DopplerFactor, JacobiansMatchNumeric) {
       *c, {a.data(), b.data(), sa.data(), sb.data(), &drift},
       [&] { return DopplerResidual(m, a.data(), b.data(), sa.data(), sb.data(), drift); }, 1e-4);
   EXPECT_LT(err, 1e-5);
+}
+
+TEST(MapOffset, GnssFactorsSeeTheMapPoseMovedByTheOffset) {
+  // The GNSS factors with the map offset delta equal those without it at the pose moved by
+  // delta (world = map + delta), for code and carrier, and their Jacobians match numbers.
+  const double lambda = 0.190293672798365;
+  const Eigen::Vector3d lever(0.3, -0.2, 1.2), delta(0.8, -1.5, 0.3);
+  DdCodeMeasurement code = CodeAt(TestFrame().EnuToEcef(Eigen::Vector3d(3, 4, 5)), 0.4, lever);
+  auto a = Pose(Eigen::Vector3d(10, 20, 1), 0.3, 0.05), b = Pose(Eigen::Vector3d(11, 21, 1), 0.35);
+  auto a_w = a, b_w = b;
+  for (int k = 0; k < 3; ++k) {
+    a_w[k] += delta(k);
+    b_w[k] += delta(k);
+  }
+  std::array<double, 3> d{delta.x(), delta.y(), delta.z()};
+  EXPECT_NEAR(DdCodeResidual(code, a.data(), b.data(), d.data()),
+              DdCodeResidual(code, a_w.data(), b_w.data()), 1e-9);
+  EXPECT_GT(std::abs(DdCodeResidual(code, a.data(), b.data(), d.data()) -
+                     DdCodeResidual(code, a.data(), b.data())), 0.1);
+  std::unique_ptr<ceres::CostFunction> c(CreateDdCodeFactorWithOffset(code));
+  EXPECT_LT(test::MaxJacobianError(*c, {a.data(), b.data(), d.data()},
+                                   [&] { return DdCodeResidual(code, a.data(), b.data(), d.data()); },
+                                   1e-3),
+            1e-5);
+  // The carrier: its ambiguity at the offset pose is that at the moved pose.
+  const DdCarrierMeasurement m = CarrierOn(code, lambda, 1.0, 1234.56);
+  double n = DdCarrierAmbiguityAt(m, a.data(), b.data(), d.data());
+  EXPECT_NEAR(DdCarrierResidual(m, a.data(), b.data(), n, d.data()), 0.0, 1e-7);
+  EXPECT_NEAR(n, DdCarrierAmbiguityAt(m, a_w.data(), b_w.data()), 1e-7);
+  n += 0.3;
+  std::unique_ptr<ceres::CostFunction> cc(CreateDdCarrierFactorWithOffset(m));
+  EXPECT_LT(test::MaxJacobianError(
+                *cc, {a.data(), b.data(), d.data(), &n},
+                [&] { return DdCarrierResidual(m, a.data(), b.data(), n, d.data()); }, 1e-3),
+            1e-5);
+}
+
+TEST(MapOffset, RandomWalkPriorAndStepSigma) {
+  // Step sigma^2 = q_t^2 dt + q_d^2 d: 0.01 m/sqrt(s) over 0.1 s and 0.1 m/sqrt(m) over 0.7 m.
+  EXPECT_NEAR(MapOffsetStepSigmaM(0.01, 0.1, 0.1, 0.7), std::sqrt(1e-5 + 7e-3), 1e-12);
+  EXPECT_NEAR(MapOffsetStepSigmaM(0.0, 1.0, 0.1, 0.0), 1e-3, 1e-15);  // standing: the floor
+  std::unique_ptr<ceres::CostFunction> rw(CreateMapOffsetRandomWalkFactor(0.2));
+  std::array<double, 3> da{1.0, 2.0, 3.0}, db{1.1, 1.6, 3.0};
+  double* blocks[2] = {da.data(), db.data()};
+  std::array<double, 3> r{};
+  ASSERT_TRUE(rw->Evaluate(blocks, r.data(), nullptr));
+  EXPECT_NEAR(r[0], 0.5, 1e-12);
+  EXPECT_NEAR(r[1], -2.0, 1e-12);
+  EXPECT_NEAR(r[2], 0.0, 1e-12);
+  std::unique_ptr<ceres::CostFunction> prior(
+      CreateMapOffsetPriorFactor(Eigen::Vector3d(0.0, 0.0, 1.0), 0.1));
+  double* one[1] = {da.data()};
+  ASSERT_TRUE(prior->Evaluate(one, r.data(), nullptr));
+  EXPECT_NEAR(r[0], 10.0, 1e-12);
+  EXPECT_NEAR(r[1], 20.0, 1e-12);
+  EXPECT_NEAR(r[2], 20.0, 1e-12);
+}
+
+TEST(AmbiguityFactor, HoldPriorResidualAndJacobian) {
+  std::unique_ptr<ceres::CostFunction> c(CreateAmbiguityHoldFactor(17.0, 0.02));
+  double n = 17.01;
+  double* blocks[1] = {&n};
+  double r = 0.0, j = 0.0;
+  double* jac[1] = {&j};
+  ASSERT_TRUE(c->Evaluate(blocks, &r, jac));
+  EXPECT_NEAR(r, 0.5, 1e-9);
+  EXPECT_NEAR(j, 50.0, 1e-9);
 }
 
 TEST(AmbiguityFactor, ResidualAndJacobian) {

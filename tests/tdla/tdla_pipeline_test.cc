@@ -65,9 +65,12 @@ TEST(TdlaPipeline, ThreeDlaNeTracksTruthWithoutWrongFixes) {
   EXPECT_GE(run->float_ + run->fixed, run->frames - 2);  // GNSS in every frame but the first
   const Metrics m = EvaluateRun(out, data);
   // The antenna against the truth: the start is known to centimetres and 6 s of LIO + GNSS
-  // keep it there (LIO alone drifts ~2 cm/s here).
-  EXPECT_LT(m.err3d.mean, 0.25);
-  EXPECT_LT(m.err3d.max, 0.5);
+  // keep it there (LIO alone drifts ~2 cm/s here). Fixing starts once the moving vehicle has
+  // filled the NLOS map and the C/N0 template (measured: 49 % of the epochs fixed, mean 4 cm).
+  EXPECT_LT(m.err3d.mean, 0.10);
+  EXPECT_LT(m.err3d.max, 0.20);
+  EXPECT_GE(m.fix_rate, 0.30);
+  EXPECT_LT(m.err3d_fixed.max, 0.10);
   EXPECT_EQ(m.wrong_fixed_epochs, 0);
   EXPECT_TRUE(fs::exists(out / "tdla_epochs.csv"));
   EXPECT_TRUE(fs::exists(out / "run.json"));

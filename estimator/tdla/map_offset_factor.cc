@@ -1,0 +1,49 @@
+#include "estimator/tdla/map_offset_factor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ceres/autodiff_cost_function.h>
+
+namespace canyon::tdla {
+namespace {
+
+struct RandomWalk {
+  explicit RandomWalk(double sigma_m) : inv_sigma(1.0 / sigma_m) {}
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    for (int k = 0; k < 3; ++k) r[k] = (b[k] - a[k]) * T(inv_sigma);
+    return true;
+  }
+  double inv_sigma;
+};
+
+struct Prior {
+  Prior(const Eigen::Vector3d& d0, double sigma_m) : delta0(d0), inv_sigma(1.0 / sigma_m) {}
+  template <typename T>
+  bool operator()(const T* d, T* r) const {
+    for (int k = 0; k < 3; ++k) r[k] = (d[k] - T(delta0(k))) * T(inv_sigma);
+    return true;
+  }
+  Eigen::Vector3d delta0;
+  double inv_sigma;
+};
+
+}  // namespace
+
+ceres::CostFunction* CreateMapOffsetRandomWalkFactor(double sigma_m) {
+  return new ceres::AutoDiffCostFunction<RandomWalk, 3, 3, 3>(new RandomWalk(sigma_m));
+}
+
+ceres::CostFunction* CreateMapOffsetPriorFactor(const Eigen::Vector3d& delta0_enu_m, double sigma_m) {
+  return new ceres::AutoDiffCostFunction<Prior, 3, 3>(new Prior(delta0_enu_m, sigma_m));
+}
+
+double MapOffsetStepSigmaM(double q_m_per_sqrt_s, double dt_s, double q_m_per_sqrt_m,
+                           double distance_m) {
+  const double v = q_m_per_sqrt_s * q_m_per_sqrt_s * std::max(0.0, dt_s) +
+                   q_m_per_sqrt_m * q_m_per_sqrt_m * std::max(0.0, distance_m);
+  return std::max(1e-3, std::sqrt(v));
+}
+
+}  // namespace canyon::tdla
