@@ -50,6 +50,24 @@ struct AntennaPriorCost {
   Eigen::Vector3d p_, inv_sigma_, l_;
 };
 
+// Weak absolute rotation prior toward the LIO's own attitude: r = 2 vec(q_lio^-1 q) / sigma.
+// Position priors alone leave the graph's rotation free about them when they cluster (a slow
+// start, one fixed epoch after an outage); nodes extrapolated from a rotated graph then run
+// away linearly.
+struct RotationPriorCost {
+  RotationPriorCost(const Eigen::Quaterniond& q, double sigma) : q_(q), inv_(1.0 / sigma) {}
+  template <typename T>
+  bool operator()(const T* pose, T* r) const {
+    Eigen::Map<const Eigen::Quaternion<T>> q(pose + 3);
+    const Eigen::Quaternion<T> dq = q_.cast<T>().conjugate() * q;
+    const T sign = dq.w() < T(0) ? T(-1) : T(1);
+    for (int i = 0; i < 3; ++i) r[i] = T(2.0) * sign * dq.vec()[i] * T(inv_);
+    return true;
+  }
+  Eigen::Quaterniond q_;
+  double inv_;
+};
+
 MapPose Compose(const MapPose& a, const MapPose& b) {  // a * b
   return {a.p_enu_m + a.q_enu_body * b.p_enu_m, (a.q_enu_body * b.q_enu_body).normalized()};
 }
@@ -106,6 +124,13 @@ Status GlobalPoseGraph::Optimize() {
         lio_.at(ids[i - 1]), lio_.at(ids[i]), options_.rel_translation_sigma_m,
         options_.rel_rotation_sigma_rad));
     problem.AddResidualBlock(cost, nullptr, x[ids[i - 1]].data(), x[ids[i]].data());
+  }
+  if (options_.abs_rotation_sigma_rad > 0) {
+    for (size_t i = first_free; i < ids.size(); ++i) {
+      auto* cost = new ceres::AutoDiffCostFunction<RotationPriorCost, 3, 7>(
+          new RotationPriorCost(lio_.at(ids[i]).q_enu_body, options_.abs_rotation_sigma_rad));
+      problem.AddResidualBlock(cost, nullptr, x[ids[i]].data());
+    }
   }
   int used_priors = 0;
   for (const Prior& pr : priors_) {

@@ -74,6 +74,7 @@ bool PoseGraphOptions::IsValid(std::string* why) const {
   if (!Positive(rel_translation_sigma_m) || !Positive(rel_rotation_sigma_rad)) {
     return Fail(why, "pose_graph: relative sigmas must be > 0");
   }
+  if (!(abs_rotation_sigma_rad >= 0)) return Fail(why, "pose_graph.abs_rotation_sigma_rad must be >= 0");
   if (!Positive(fixed_sigma_m) || !Positive(float_sigma_floor_m)) {
     return Fail(why, "pose_graph: prior sigmas must be > 0");
   }

@@ -82,6 +82,7 @@ struct TdSlipOptions {
 struct PoseGraphOptions {
   double rel_translation_sigma_m = 0.02;   // per relative LIO pose
   double rel_rotation_sigma_rad = 0.002;
+  double abs_rotation_sigma_rad = 0.05;    // per node toward the LIO attitude (0 = off)
   double fixed_sigma_m = 0.02;             // position prior of a fixed epoch
   double float_sigma_floor_m = 0.05;       // float priors: max(sqrt(var), floor)
   int max_iterations = 50;

@@ -60,6 +60,7 @@ struct Amb {
   bool outlier = false;    // post-fit residual above max_phase_residual_m
   double cn0_deficit_db = 0.0;  // C/N0 below the line-of-sight template (worse of s and w)
   Amb* linked_to = nullptr;     // the previous kept epoch's block of the same pair (15)
+  GpsTime chain_start;          // the epoch this unbroken chain of (15) links began
   bool held = false;            // a fix-and-hold prior is on this block
   DdCarrierMeasurement m;
 };
@@ -135,6 +136,7 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (min_epoch_code_pairs < 0) return fail("min_epoch_code_pairs must be >= 0");
   if (!(min_success_rate >= 0 && min_success_rate < 1)) return fail("min_success_rate in [0, 1)");
   if (!(max_adop_cycles > 0)) return fail("max_adop_cycles must be > 0");
+  if (!(min_lock_s >= 0)) return fail("min_lock_s must be >= 0");
   return true;
 }
 
@@ -497,6 +499,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     r.loss = &phase_huber;
     a->res_index = static_cast<int>(ep->res.size());
     ep->res.push_back(std::move(r));
+    a->chain_start = link ? last->second.amb->chain_start : ep->t;
     if (link) {
       a->linked_to = last->second.amb;
       Residual l;
@@ -727,7 +730,12 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   for (auto& am : ep->ambs) {
     // Partial fixing: a pair with a weak signal (an NLOS the map missed has its excess path in
     // the float ambiguity) stays float.
-    if (!am->outlier && am->cn0_deficit_db <= o.fix_max_cn0_deficit_db) fixable.push_back(am.get());
+    // A chain just (re)started (a slip, a new satellite, a reflection switching on) waits
+    // min_lock_s before it is fixed (RTKLIB's minimum lock count in seconds).
+    if (!am->outlier && am->cn0_deficit_db <= o.fix_max_cn0_deficit_db &&
+        ep->t - am->chain_start >= o.min_lock_s) {
+      fixable.push_back(am.get());
+    }
   }
   if (static_cast<int>(fixable.size()) < o.min_fix_ambiguities) return;
   std::vector<int> amb_cols;

@@ -67,6 +67,7 @@ struct TdlaWindowOptions {
   // Pairs whose C/N0 (satellite or master) is further below the line-of-sight template than
   // this stay float (partial fixing).
   double fix_max_cn0_deficit_db = 5.0;
+  double min_lock_s = 2.0;  // an ambiguity chain this old at least before it is fixed
   // Fix and hold: a validated fix's integers become priors (this sigma, cycles) on the
   // ambiguity chain; 0 = off (each fix stands alone).
   double hold_sigma_cycles = 0.02;

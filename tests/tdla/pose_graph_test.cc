@@ -22,9 +22,12 @@ MapPose TruthAt(int k) {
   return p;
 }
 
-TEST(GlobalPoseGraph, DriftedChainPulledBackToGnss) {
+// rotation_sigma: the weak attitude prior toward the LIO (0 = off). The LIO's yaw here drifts
+// to 0.24 rad; the prior holds the graph's yaw partway toward it.
+void DriftedChainPulledBackToGnss(double rotation_sigma, double yaw_tolerance) {
   const Eigen::Vector3d lever(0.2, 0.0, 1.0);
   PoseGraphOptions o;
+  o.abs_rotation_sigma_rad = rotation_sigma;
   GlobalPoseGraph graph(o, lever);
   // LIO: each relative step has 1 % too much length and 2 mrad too much yaw.
   MapPose lio = TruthAt(0);
@@ -57,8 +60,41 @@ TEST(GlobalPoseGraph, DriftedChainPulledBackToGnss) {
     worst_yaw = std::max(worst_yaw, t.q_enu_body.angularDistance(p.q_enu_body));
   }
   EXPECT_LT(worst, 0.3);
-  EXPECT_LT(worst_yaw, 0.03);
+  EXPECT_LT(worst_yaw, yaw_tolerance);
   EXPECT_FALSE(graph.AddGnssPrior(999, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()));
+}
+
+TEST(GlobalPoseGraph, DriftedChainPulledBackToGnss) {
+  DriftedChainPulledBackToGnss(0.0, 0.03);
+  // Default attitude prior: positions as good (measured 4 cm), yaw 0.056 rad (LIO: 0.24).
+  DriftedChainPulledBackToGnss(PoseGraphOptions{}.abs_rotation_sigma_rad, 0.08);
+}
+
+TEST(GlobalPoseGraph, ClusteredPriorsDoNotRotateTheChain) {
+  // The LIO chain is right; two priors 1 m apart at its start disagree by 5 cm sideways (code
+  // noise). Position priors alone would turn the whole chain by ~0.05 rad about them, 2.5 m
+  // at its end; the weak rotation prior toward the LIO attitude keeps the end within 0.3 m.
+  const int n = 50;
+  for (double sigma : {0.0, PoseGraphOptions{}.abs_rotation_sigma_rad}) {
+    PoseGraphOptions o;
+    o.abs_rotation_sigma_rad = sigma;
+    GlobalPoseGraph graph(o, Eigen::Vector3d::Zero());
+    for (int k = 0; k < n; ++k) {
+      MapPose p;
+      p.p_enu_m = Eigen::Vector3d(k, 0, 0);
+      p.q_enu_body = Eigen::Quaterniond::Identity();
+      graph.AddKeyframe(k, p);
+    }
+    ASSERT_TRUE(graph.AddGnssPrior(0, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d::Constant(0.02)));
+    ASSERT_TRUE(graph.AddGnssPrior(1, Eigen::Vector3d(1, 0.05, 0), Eigen::Vector3d::Constant(0.02)));
+    ASSERT_TRUE(graph.Optimize().ok());
+    const double lateral_end = std::abs(graph.poses().at(n - 1).p_enu_m.y());
+    if (sigma == 0.0) {
+      EXPECT_GT(lateral_end, 1.0);
+    } else {
+      EXPECT_LT(lateral_end, 0.3);
+    }
+  }
 }
 
 TEST(GlobalPoseGraph, WithoutPriorsKeepsTheLioChain) {
