@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -83,7 +83,6 @@ struct Epoch {
 
 struct FrameRec {
   int64_t id = -1;
-  GpsTime t;
   double* pose = nullptr;
   std::array<double, 3> offset{0.0, 0.0, 0.0};  // map offset delta (ENU, m): world = map + delta
   std::vector<std::unique_ptr<Epoch>> epochs;
@@ -233,7 +232,6 @@ struct TdlaWindow::Impl {
   std::unique_ptr<FrameRec> NewFrame(const lio::WindowFrame& f, const std::array<double, 3>& offset0) {
     auto r = std::make_unique<FrameRec>();
     r->id = f.id;
-    r->t = f.t;
     r->pose = f.pose;
     r->offset = offset0;
     r->out.time = f.t;
@@ -647,13 +645,10 @@ void TdlaWindow::AddToProblem(ceres::Problem* problem, const std::vector<lio::Wi
     for (Residual& r : f.offset_res) add(r);
     for (auto& ep : f.epochs) {
       for (auto& a : ep->ambs) problem->AddParameterBlock(&a->value, 1);
-    }
-    for (Residual& r : f.holds) add(r);
-    for (auto& ep : f.epochs) {
-      for (auto& a : ep->ambs) problem->AddParameterBlock(&a->value, 1);
       if (ep->has_drift) problem->AddParameterBlock(&ep->drift, 1);
       for (Residual& r : ep->res) add(r);
     }
+    for (Residual& r : f.holds) add(r);
     for (Residual& r : f.vs) add(r);
   };
   for (auto& [id, f] : m.frames) add_frame(*f);
@@ -729,9 +724,9 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   std::vector<Amb*> fixable;
   for (auto& am : ep->ambs) {
     // Partial fixing: a pair with a weak signal (an NLOS the map missed has its excess path in
-    // the float ambiguity) stays float.
-    // A chain just (re)started (a slip, a new satellite, a reflection switching on) waits
-    // min_lock_s before it is fixed (RTKLIB's minimum lock count in seconds).
+    // the float ambiguity) stays float, and so does a chain just (re)started (a slip, a new
+    // satellite, a reflection switching on) until it is min_lock_s old (RTKLIB's minimum lock
+    // count, in seconds).
     if (!am->outlier && am->cn0_deficit_db <= o.fix_max_cn0_deficit_db &&
         ep->t - am->chain_start >= o.min_lock_s) {
       fixable.push_back(am.get());
