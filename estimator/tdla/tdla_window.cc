@@ -464,8 +464,10 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     auto a = std::make_unique<Amb>();
     a->key = {s.sat.Index(), w.sat.Index(), s.frequency};
     for (int i : {p.sat, p.master}) {
-      // The map-clear template only: the provisional one (every satellite) sits lower.
-      const std::optional<double> los_cn0 = cn0_template.At(e.obs[i].elevation_rad);
+      // With NLOS exclusion the map-clear template only (the provisional one, of every
+      // satellite, sits lower); without it (3dla) there is no map: every satellite's.
+      const std::optional<double> los_cn0 =
+          (o.nlos_exclusion ? cn0_template : cn0_provisional).At(e.obs[i].elevation_rad);
       const double cn0 = Cn0Of(*in.rover, e.obs[i]);
       if (!std::isfinite(cn0)) continue;  // not reported: no evidence either way
       // Before any template (the first epochs) a signal cannot be judged: not fixed yet.
