@@ -15,6 +15,9 @@
 // window's information matrix, LAMBDA + ratio test, the fixed solution and ADOP with and
 // without the VS (window_ambiguity.h). Keyframes enter the global pose graph with the fixed or
 // float antenna as a prior; with the corrected map its poses re-place the NLOS map.
+// Our additions (docs/tdla.md): a map offset per frame that the GNSS factors add to the LIO's
+// map pose (map_offset_factor.h), fix and hold, and the fix gates (C/N0 against the template,
+// chain age, ADOP).
 // Ceres stays in tdla_window.cc.
 #pragma once
 
