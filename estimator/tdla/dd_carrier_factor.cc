@@ -6,18 +6,10 @@ namespace canyon::tdla {
 namespace {
 
 template <typename T>
-T DdGeometry(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1, const T* offset) {
-  const Eigen::Matrix<T, 3, 1> p = EnuToEcef(AntennaWorldEnu(pose_k, pose_k1, offset, m.link), m.link);
-  const T rs = ModelledRange(p, m.s.sat_ecef_m, m.s.rover_range_correction_m);
-  const T rw = ModelledRange(p, m.w.sat_ecef_m, m.w.rover_range_correction_m);
-  return (rs - T(m.s.base_range_m)) - (rw - T(m.w.base_range_m));
-}
-
-template <typename T>
 T Residual(const DdCarrierMeasurement& m, const T* pose_k, const T* pose_k1, const T* offset,
            const T* amb) {
   const T lambda(m.wavelength_m);
-  return (lambda * T(m.dd_phase_cycles) - DdGeometry(m, pose_k, pose_k1, offset) -
+  return (lambda * T(m.dd_phase_cycles) - DdRangeGeometry(m, pose_k, pose_k1, offset) -
           lambda * amb[0]) / T(m.sigma_m);
 }
 
@@ -73,7 +65,7 @@ double DdCarrierResidual(const DdCarrierMeasurement& m, const double* pose_k,
 
 double DdCarrierAmbiguityAt(const DdCarrierMeasurement& m, const double* pose_k,
                             const double* pose_k1, const double* offset_enu_m) {
-  return m.dd_phase_cycles - DdGeometry(m, pose_k, pose_k1, offset_enu_m) / m.wavelength_m;
+  return m.dd_phase_cycles - DdRangeGeometry(m, pose_k, pose_k1, offset_enu_m) / m.wavelength_m;
 }
 
 }  // namespace canyon::tdla

@@ -5,20 +5,12 @@
 namespace canyon::tdla {
 namespace {
 
-template <typename T>
-T DdGeometry(const DdCodeMeasurement& m, const T* pose_k, const T* pose_k1, const T* offset) {
-  const Eigen::Matrix<T, 3, 1> p = EnuToEcef(AntennaWorldEnu(pose_k, pose_k1, offset, m.link), m.link);
-  const T rs = ModelledRange(p, m.s.sat_ecef_m, m.s.rover_range_correction_m);
-  const T rw = ModelledRange(p, m.w.sat_ecef_m, m.w.rover_range_correction_m);
-  return (rs - T(m.s.base_range_m)) - (rw - T(m.w.base_range_m));
-}
-
 struct DdCodeTwoPoses {
   explicit DdCodeTwoPoses(const DdCodeMeasurement& m) : m_(m) {}
   template <typename T>
   bool operator()(const T* pose_k, const T* pose_k1, T* r) const {
-    r[0] = (T(m_.dd_code_m) - DdGeometry(m_, pose_k, pose_k1, static_cast<const T*>(nullptr))) /
-           T(m_.sigma_m);
+    const T* no_offset = nullptr;
+    r[0] = (T(m_.dd_code_m) - DdRangeGeometry(m_, pose_k, pose_k1, no_offset)) / T(m_.sigma_m);
     return true;
   }
   DdCodeMeasurement m_;
@@ -28,7 +20,7 @@ struct DdCodeTwoPosesOffset {
   explicit DdCodeTwoPosesOffset(const DdCodeMeasurement& m) : m_(m) {}
   template <typename T>
   bool operator()(const T* pose_k, const T* pose_k1, const T* offset, T* r) const {
-    r[0] = (T(m_.dd_code_m) - DdGeometry(m_, pose_k, pose_k1, offset)) / T(m_.sigma_m);
+    r[0] = (T(m_.dd_code_m) - DdRangeGeometry(m_, pose_k, pose_k1, offset)) / T(m_.sigma_m);
     return true;
   }
   DdCodeMeasurement m_;
@@ -38,8 +30,8 @@ struct DdCodeOnePose {
   explicit DdCodeOnePose(const DdCodeMeasurement& m) : m_(m) {}
   template <typename T>
   bool operator()(const T* pose, T* r) const {
-    r[0] = (T(m_.dd_code_m) - DdGeometry(m_, pose, pose, static_cast<const T*>(nullptr))) /
-           T(m_.sigma_m);
+    const T* no_offset = nullptr;
+    r[0] = (T(m_.dd_code_m) - DdRangeGeometry(m_, pose, pose, no_offset)) / T(m_.sigma_m);
     return true;
   }
   DdCodeMeasurement m_;
@@ -61,7 +53,7 @@ ceres::CostFunction* CreateDdCodeFactorWithOffset(const DdCodeMeasurement& m) {
 
 double DdCodeResidual(const DdCodeMeasurement& m, const double* pose_k, const double* pose_k1,
                       const double* offset_enu_m) {
-  return (m.dd_code_m - DdGeometry(m, pose_k, pose_k1, offset_enu_m)) / m.sigma_m;
+  return (m.dd_code_m - DdRangeGeometry(m, pose_k, pose_k1, offset_enu_m)) / m.sigma_m;
 }
 
 }  // namespace canyon::tdla

@@ -71,4 +71,15 @@ T ModelledRange(const Eigen::Matrix<T, 3, 1>& p_rcv_ecef, const Eigen::Vector3d&
   return d.norm() + sagnac + T(correction_m);
 }
 
+// The bracketed DD geometry [(r_r^s - r_e^s) - (r_r^w - r_e^w)] of a DD code or carrier
+// measurement `m` (fields link, s, w: satellite ECEF, rover range correction, modelled base
+// range) at the interpolated antenna, moved by the map offset when `offset` is not nullptr.
+template <typename M, typename T>
+T DdRangeGeometry(const M& m, const T* pose_k, const T* pose_k1, const T* offset) {
+  const Eigen::Matrix<T, 3, 1> p = EnuToEcef(AntennaWorldEnu(pose_k, pose_k1, offset, m.link), m.link);
+  const T rs = ModelledRange(p, m.s.sat_ecef_m, m.s.rover_range_correction_m);
+  const T rw = ModelledRange(p, m.w.sat_ecef_m, m.w.rover_range_correction_m);
+  return (rs - T(m.s.base_range_m)) - (rw - T(m.w.base_range_m));
+}
+
 }  // namespace canyon::tdla

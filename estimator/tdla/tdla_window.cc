@@ -174,13 +174,9 @@ struct TdlaWindow::Impl {
   // frame must still break the link of the next kept one.
   std::set<int> slipped_since_keyframe;
   Cn0Template cn0_template;
-  // Every satellite's C/N0, the template until the map-clear one has samples (the start of a
-  // run, before the NLOS map has keyframes).
+  // Every satellite's C/N0: the template before the NLOS map has keyframes (the map-clear one
+  // has no sample then), and the fix gate's in 3dla (no map at all).
   Cn0Template cn0_provisional;
-  std::optional<double> LosCn0(double elevation_rad) const {
-    std::optional<double> v = cn0_template.At(elevation_rad);
-    return v ? v : cn0_provisional.At(elevation_rad);
-  }
   std::vector<TdlaFrameOutput> outputs;
   struct PendingKeyframe {
     int64_t id;
@@ -332,7 +328,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     std::set<SatId> done;
     for (int i = 0; i < n; ++i) {
       const double el = e.obs[i].elevation_rad;
-      const std::optional<double> los_cn0 = LosCn0(el);
+      const std::optional<double> los_cn0 = cn0_provisional.At(el);
       const double cn0 = Cn0Of(*in.rover, e.obs[i]);
       nlos[i] = el > 0 && los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
       if (nlos[i] && done.insert(e.obs[i].sat).second) {
@@ -866,12 +862,11 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       Amb* target = keyframe ? a : a->linked_to;
       if (target == nullptr || target->held) continue;
       FrameRec* owner = keyframe ? m.cur.get() : nullptr;
-      for (auto& [id, f] : m.frames) {
-        for (auto& ep : f->epochs) {
-          for (auto& b : ep->ambs) {
-            if (b.get() == target) owner = f.get();
-          }
-        }
+      if (!keyframe) {  // the linked block is the pair's last kept one, in that keyframe
+        auto last = m.last_amb.find(a->key);
+        auto f = last != m.last_amb.end() && last->second.amb == target
+                     ? m.frames.find(last->second.frame) : m.frames.end();
+        if (f != m.frames.end()) owner = f->second.get();
       }
       if (owner == nullptr) continue;
       Residual r;
@@ -995,25 +990,22 @@ void TdlaWindow::Marginalize(const lio::WindowFrame& oldest, lio::Marginalizatio
     for (auto& ep : f->epochs) {
       for (Residual& r : ep->res) hand(r);
     }
-    for (Residual& r : f->vs) hand(r);
-    for (Residual& r : f->offset_res) hand(r);
-    for (Residual& r : f->holds) hand(r);
+    for (std::vector<Residual>* list : {&f->vs, &f->offset_res, &f->holds}) {
+      for (Residual& r : *list) hand(r);
+    }
   }
 }
 
 void TdlaWindow::OnMarginalized(const lio::WindowFrame& oldest, bool ok) {
   Impl& m = *impl_;
+  // Handed residuals leave with the marginalisation, or stay when it failed.
+  auto settle = [ok](std::vector<Residual>& list) {
+    if (ok) std::erase_if(list, [](const Residual& r) { return r.pending; });
+    for (Residual& r : list) r.pending = false;
+  };
   for (auto& [id, f] : m.frames) {
-    for (auto& ep : f->epochs) {
-      if (ok) std::erase_if(ep->res, [](const Residual& r) { return r.pending; });
-      for (Residual& r : ep->res) r.pending = false;
-    }
-    if (ok) std::erase_if(f->vs, [](const Residual& r) { return r.pending; });
-    for (Residual& r : f->vs) r.pending = false;
-    if (ok) std::erase_if(f->offset_res, [](const Residual& r) { return r.pending; });
-    for (Residual& r : f->offset_res) r.pending = false;
-    if (ok) std::erase_if(f->holds, [](const Residual& r) { return r.pending; });
-    for (Residual& r : f->holds) r.pending = false;
+    for (auto& ep : f->epochs) settle(ep->res);
+    for (std::vector<Residual>* list : {&f->vs, &f->offset_res, &f->holds}) settle(*list);
   }
   if (!ok) return;
   std::erase_if(m.last_amb, [&](const auto& kv) { return kv.second.frame == oldest.id; });
