@@ -22,7 +22,7 @@ canyon_library(canyon_scenes
     scene_loader.cc
     scene_metrics.cc
     scene_embedded.cc
-  DEPS canyon_core Eigen3::Eigen
+  DEPS canyon_core canyon_sim Eigen3::Eigen
   PRIVATE_DEPS embree assimp::assimp CGAL::CGAL nlohmann_json::nlohmann_json
 )
 

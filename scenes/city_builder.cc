@@ -11,6 +11,7 @@
 #include "scenes/city_layout.h"
 #include "scenes/city_vehicles.h"
 #include "scenes/mesh_check.h"
+#include "sim/route_path.h"
 
 namespace canyon::scenes {
 namespace {
@@ -83,7 +84,8 @@ class Builder {
     mat_ = SetUpMaterials(&city_.static_mesh);
   }
 
-  Result<City> Build(const std::vector<Eigen::Vector2d>& route, bool closed) {
+  Result<City> Build(const std::vector<Eigen::Vector2d>& route, bool closed,
+                     const std::vector<Eigen::Vector2d>& drive_path) {
     for (const config::ExplicitBuilding& b : o_.buildings) {
       if (Status s = AddExplicit(b); !s.ok()) return s.error();
     }
@@ -105,7 +107,7 @@ class Builder {
     if (o_.layout != "none" || route.size() >= 2) {
       city_.streets.insert(city_.streets.end(), layout.streets.begin(), layout.streets.end());
     }
-    if (Status s = AddVehicles(layout.route_corridor, closed); !s.ok()) return s.error();
+    if (Status s = AddVehicles(layout.route_corridor, closed, drive_path); !s.ok()) return s.error();
     if (o_.layout != "none") {
       if (Status s = AddTrees(layout); !s.ok()) return s.error();
     }
@@ -190,8 +192,8 @@ class Builder {
     return Status::Ok();
   }
 
-  Status AddVehicles(const Corridor& corridor, bool closed) {
-    std::vector<Vehicle> vehicles = PlaceVehicles(o_.vehicles, corridor, closed, vehicle_rng_);
+  Status AddVehicles(const Corridor& corridor, bool closed, const std::vector<Eigen::Vector2d>& drive_path) {
+    std::vector<Vehicle> vehicles = PlaceVehicles(o_.vehicles, corridor, closed, drive_path, vehicle_rng_);
     for (Vehicle& v : vehicles) {
       v.object_id = next_id_++;
       TriangleMesh m = VehicleMesh(v.kind, v.object_id);
@@ -326,8 +328,17 @@ Result<City> BuildCity(const CityOptions& options, const config::RouteOptions* r
   if (options.layout == "route_blocks" && polyline.size() < 2) {
     return BadInput("city.layout route_blocks needs a route with at least 2 waypoints");
   }
+  // The path the ego really drives (rounded corners), every 0.5 m: the moving vehicles' lane.
+  std::vector<Eigen::Vector2d> drive_path;
+  if (route && polyline.size() >= 2) {
+    auto path = sim::RoutePath::Build(*route);
+    if (!path.ok()) return path.error();
+    const int n = std::max(2, static_cast<int>(std::ceil(path->length_m() / 0.5)));
+    const int last = closed ? n - 1 : n;  // a loop's point at s = length is its first again
+    for (int k = 0; k <= last; ++k) drive_path.push_back(path->At(path->length_m() * k / n).p_en_m);
+  }
   Builder b(options, seed);
-  return b.Build(polyline, closed);
+  return b.Build(polyline, closed, drive_path);
 }
 
 }  // namespace canyon::scenes

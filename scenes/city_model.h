@@ -39,15 +39,29 @@ struct Tree {
 enum class VehicleKind : uint8_t { kBus, kTruck };
 const char* VehicleKindName(VehicleKind k);
 
-// A polyline the vehicle drives along at constant speed (wrapping around when closed).
+// A polyline the vehicle drives along at constant speed (wrapping around when closed). The body
+// is placed like a real vehicle's: its rear and front axles on the track, half_wheelbase_m
+// behind and ahead of the arc length s, the body centre halfway between them and x along the
+// axle chord. (With the tangent at s instead, an 11.6 m bus on a tight inner corner swings its
+// ends 1-2 m off its lane.) half_wheelbase_m = 0: centre on the track, x along its tangent.
 struct VehicleTrack {
   std::vector<Eigen::Vector2d> points_enu_m;
   bool closed = false;
   double speed_mps = 0.0;
   double start_distance_m = 0.0;  // arc length at t = 0
+  double half_wheelbase_m = 0.0;
   double Length() const;
   // Body-to-ENU pose at t seconds after the scene start (x forward along the track).
   Eigen::Isometry3d PoseAt(double t_s) const;
+  // The track's point at arc length s (m; wraps when closed, clamped otherwise).
+  Eigen::Vector2d PointAt(double s_m) const;
+  // Fills the cumulative arc lengths that make PointAt O(log n); call after setting the points
+  // (without it PointAt sums the segments on every call).
+  void Finalize();
+
+ private:
+  std::vector<double> arc_m_;  // arc length at each point (closed: plus the closing point)
+  std::vector<double> CumulativeArc() const;
 };
 
 struct Vehicle {

@@ -47,8 +47,11 @@ std::vector<Eigen::Vector2d> OffsetPolyline(const std::vector<Eigen::Vector2d>& 
   return out;
 }
 
+double HalfWheelbaseOf(double length_m) { return 0.3 * length_m; }
+
 std::vector<Vehicle> PlaceVehicles(const config::VehicleOptions& o, const Corridor& corridor,
-                                   bool closed, RandomStream& rng) {
+                                   bool closed, const std::vector<Eigen::Vector2d>& drive_path,
+                                   RandomStream& rng) {
   std::vector<Vehicle> out;
   const std::vector<Eigen::Vector2d>& pts = corridor.points;
   if (pts.size() < 2) return out;
@@ -86,14 +89,16 @@ std::vector<Vehicle> PlaceVehicles(const config::VehicleOptions& o, const Corrid
       break;
     }
   }
-  // Moving: the reversed route offset to its left (the other carriageway), one speed for all.
+  // Moving: the reversed drive path offset to its left (the other carriageway), one speed for all.
   std::vector<VehicleKind> moving(o.moving_buses, VehicleKind::kBus);
   moving.insert(moving.end(), o.moving_trucks, VehicleKind::kTruck);
   if (moving.empty()) return out;
-  std::vector<Eigen::Vector2d> reversed(pts.rbegin(), pts.rend());
+  const std::vector<Eigen::Vector2d>& lane_of = drive_path.size() >= 2 ? drive_path : pts;
+  std::vector<Eigen::Vector2d> reversed(lane_of.rbegin(), lane_of.rend());
   VehicleTrack track;
   track.points_enu_m = OffsetPolyline(reversed, o.lane_offset_m, closed);
   track.closed = closed;
+  track.Finalize();
   track.speed_mps = o.moving_speed_mps.min == o.moving_speed_mps.max
                         ? o.moving_speed_mps.min
                         : rng.Uniform(o.moving_speed_mps.min, o.moving_speed_mps.max);
@@ -107,6 +112,7 @@ std::vector<Vehicle> PlaceVehicles(const config::VehicleOptions& o, const Corrid
     v.height_m = sz.height_m;
     v.moving = true;
     v.track = track;
+    v.track.half_wheelbase_m = HalfWheelbaseOf(sz.length_m);
     v.track.start_distance_m = (static_cast<double>(k) + rng.Uniform(0.0, 0.5)) * len / moving.size();
     v.T_body_to_enu = v.track.PoseAt(0.0);
     out.push_back(std::move(v));

@@ -160,6 +160,9 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
     for (TdlaFrameOutput& o : window.TakeOutputs()) outs.push_back(std::move(o));
   }
   const double estimate_s = Since(t_est);
+  // Epochs before the first LiDAR frame are reported when the second frame starts.
+  std::stable_sort(outs.begin(), outs.end(),
+                   [](const TdlaFrameOutput& a, const TdlaFrameOutput& b) { return a.time < b.time; });
   const lio::LioStats& ls = est.stats();
   const TdlaStats& ts = window.stats();
 

@@ -591,7 +591,16 @@ void TdlaWindow::BeginFrame(const std::vector<lio::WindowFrame>& window,
   while (m.next_epoch < m.epochs.size() &&
          m.epochs[m.next_epoch].rover->time - current.t <= kEpochToleranceS) {
     const GnssEpochInput& in = m.epochs[m.next_epoch++];
-    if (in.rover->time - kf.t < -kEpochToleranceS) continue;  // before the window
+    if (in.rover->time - kf.t < -kEpochToleranceS) {
+      // Before the window (only the epochs that precede the first LiDAR frame): no GNSS factor,
+      // but a solution, the keyframe's antenna carried back by its velocity (availability).
+      TdlaFrameOutput early;
+      early.time = in.rover->time;
+      early.p_antenna_enu_m = m.FrameAntennaWorld(kf.pose, prev != m.frames.end() ? prev->second->offset.data() : nullptr) -
+                              Eigen::Map<const Eigen::Vector3d>(kf.speed_bias) * (kf.t - in.rover->time);
+      m.outputs.push_back(std::move(early));
+      continue;
+    }
     auto ep = m.Prepare(kf, current, m.cur->offset.data(), in, &stats_);
     if (ep) m.cur->epochs.push_back(std::move(ep));
   }

@@ -3,6 +3,8 @@
 #include "scenes/city_builder.h"
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +14,7 @@
 #include "scenes/city_geometry.h"
 #include "scenes/mesh_check.h"
 #include "scenes/mesh_io.h"
+#include "sim/route_path.h"
 #include "tests/util/test_data.h"
 
 namespace canyon::scenes {
@@ -124,6 +127,57 @@ TEST(CityBuilder, TreesAreFoliageAndVehiclesAreSized) {
   size_t moving_tris = 0;
   for (const Vehicle& v : city.vehicles) moving_tris += v.moving ? v.mesh_body.num_triangles() : 0;
   EXPECT_EQ(city.ExportMesh(0.0).num_triangles(), city.static_mesh.num_triangles() + moving_tris);
+}
+
+// The oncoming vehicles never touch the path the ego drives: over a whole lap of each moving
+// vehicle (every 0.25 m), the smallest distance from its footprint to the ego's rounded path
+// stays above 0.5 m (measured 0.74 m; on a pure 8 m arc with the lane 3.5 m inside and the axles
+// +-0.3 L on the track it would be 8 - hypot(sqrt(4.5^2 - 3.48^2) + 1.25, 5.8) = 0.91 m). On the
+// mitred waypoint polyline (before session 6) it was -0.72 m: a bus crossed the ego's right turns.
+TEST(CityBuilder, MovingVehiclesKeepClearOfTheDrivePath) {
+  for (const char* name : {"urban_canyon_1", "urban_canyon_2"}) {
+    SCOPED_TRACE(name);
+    const config::SceneConfig c = Shipped(name);
+    const City city = Build(c, c.seeds.city);
+    auto path = sim::RoutePath::Build(c.route);
+    ASSERT_TRUE(path.ok());
+    // Path samples in 10 m cells.
+    std::map<std::pair<int, int>, std::vector<Eigen::Vector2d>> cells;
+    auto cell_of = [](const Eigen::Vector2d& p) {
+      return std::make_pair(static_cast<int>(std::floor(p.x() / 10.0)), static_cast<int>(std::floor(p.y() / 10.0)));
+    };
+    for (double s = 0.0; s < path->length_m(); s += 0.1) {
+      const Eigen::Vector2d p = path->At(s).p_en_m;
+      cells[cell_of(p)].push_back(p);
+    }
+    double min_clearance = INFINITY;
+    int moving = 0;
+    for (const Vehicle& v : city.vehicles) {
+      if (!v.moving) continue;
+      ++moving;
+      const Eigen::Vector2d half(0.5 * v.length_m, 0.5 * v.width_m);
+      for (double s = 0.0; s < v.track.Length(); s += 0.25) {
+        const Eigen::Isometry3d T = v.track.PoseAt(s / v.track.speed_mps);
+        const Eigen::Vector2d c0 = T.translation().head<2>();
+        const Eigen::Matrix2d R = T.linear().topLeftCorner<2, 2>();
+        const auto [cx, cy] = cell_of(c0);
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            auto it = cells.find({cx + dx, cy + dy});
+            if (it == cells.end()) continue;
+            for (const Eigen::Vector2d& p : it->second) {
+              const Eigen::Vector2d q = (R.transpose() * (p - c0)).cwiseAbs() - half;
+              min_clearance = std::min(min_clearance, q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0));
+            }
+          }
+        }
+      }
+    }
+    EXPECT_GT(moving, 0);
+    EXPECT_GT(min_clearance, 0.5);
+    EXPECT_LT(min_clearance, 2.3);  // lane 3.5 m - half width 1.25 m on the straights
+    std::printf("%s: smallest clearance of a moving vehicle to the drive path %.3f m\n", name, min_clearance);
+  }
 }
 
 TEST(CityBuilder, GridLayoutFillsBlocksAndKeepsTheRouteFree) {

@@ -62,8 +62,11 @@ TEST(TdlaPipeline, ThreeDlaNeTracksTruthWithoutWrongFixes) {
   // One output per processed sweep (60 sweeps; the first makes the first keyframe).
   EXPECT_GE(run->frames, 55);
   EXPECT_EQ(run->fixed + run->float_ + run->no_gnss, run->frames);
-  EXPECT_GE(run->float_ + run->fixed, run->frames - 2);  // GNSS in every frame but the first
+  EXPECT_GE(run->float_ + run->fixed, run->frames - 3);  // GNSS in every frame but the first two
   const Metrics m = EvaluateRun(out, data);
+  // Every rover epoch has a solution, also the one before the first sweep ends (it is carried
+  // back from the first keyframe).
+  EXPECT_DOUBLE_EQ(m.availability, 1.0);
   // The antenna against the truth: the start is known to centimetres and 6 s of LIO + GNSS
   // keep it there (LIO alone drifts ~2 cm/s here). Fixing starts once the moving vehicle has
   // filled the NLOS map and the C/N0 template (measured: 49 % of the epochs fixed, mean 4 cm).
