@@ -67,6 +67,9 @@ bool TdSlipOptions::IsValid(std::string* why) const {
   if (!Positive(threshold_cycles)) return Fail(why, "td_slip.threshold_cycles must be > 0");
   if (!Positive(max_gap_s)) return Fail(why, "td_slip.max_gap_s must be > 0");
   if (min_satellites < 3) return Fail(why, "td_slip.min_satellites must be >= 3");
+  if (fit_min_signals != 0 && fit_min_signals < 5) return Fail(why, "td_slip.fit_min_signals must be 0 (off) or >= 5");
+  if (!Positive(displacement_prior_m)) return Fail(why, "td_slip.displacement_prior_m must be > 0");
+  if (!Positive(phase_sigma_m)) return Fail(why, "td_slip.phase_sigma_m must be > 0");
   return true;
 }
 

@@ -76,6 +76,9 @@ struct TdSlipOptions {
   double threshold_cycles = 0.5;  // |N_TD| above this is a slip (the paper's N_TD^threshold)
   double max_gap_s = 2.0;         // no triple difference across longer gaps
   int min_satellites = 3;         // the common (clock) term needs a median over >= 3
+  int fit_min_signals = 5;        // clock + displacement fit from this many reference signals (0: off)
+  double displacement_prior_m = 0.05;  // sigma of the prior dx = 0 per epoch
+  double phase_sigma_m = 0.01;    // TD carrier noise in the fit
   bool IsValid(std::string* why) const;
 };
 

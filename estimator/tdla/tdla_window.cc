@@ -379,7 +379,8 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     if (!s.has_phase()) continue;
     td_index[i] = static_cast<int>(ep->td.size());
     ep->td.push_back({s.sat.Index() * 2 + s.frequency, s.sd_phase_cycles(), s.wavelength_m,
-                      s.range_rover_m - s.range_base_m, ((s.lli_rover | s.lli_base) & 1) != 0});
+                      s.range_rover_m - s.range_base_m, ((s.lli_rover | s.lli_base) & 1) != 0,
+                      s.los_rover_ecef, !nlos[i]});
   }
   if (o.lidar_slip_detection) {
     const TdSlipResult r = slips.Detect(ep->t, ep->td);

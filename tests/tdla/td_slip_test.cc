@@ -32,14 +32,18 @@ Scenario Sky() {
 
 // Runs 30 epochs at 10 Hz with the given slips (epoch, satellite, cycles) and returns the
 // flagged (epoch, satellite) pairs.
+// `velocity_error_enu_mps`: the prediction runs off at this rate (a LIO in a degenerate street);
+// `with_los`: the signals carry their line of sight (the displacement fit can run).
 std::vector<std::pair<int, int>> RunEpochs(const std::vector<std::tuple<int, int, double>>& slips,
-                                     double predict_sigma_m, std::vector<bool>* lli_epoch = nullptr) {
+                                     double predict_sigma_m, std::vector<bool>* lli_epoch = nullptr,
+                                     const Eigen::Vector3d& velocity_error_enu_mps = Eigen::Vector3d::Zero(),
+                                     bool with_los = false, const TdSlipOptions& options = {}) {
   const Scenario sky = Sky();
   const LocalFrame f = test::TestFrame();
   const Eigen::Vector3d base = test::BaseEcef();
   std::mt19937 rng(11);
   std::normal_distribution<double> g;
-  TdSlipDetector det(TdSlipOptions{});
+  TdSlipDetector det(options);
   std::vector<double> amb = sky.ambiguity;
   std::vector<std::pair<int, int>> flagged;
   for (int k = 0; k < 30; ++k) {
@@ -47,7 +51,8 @@ std::vector<std::pair<int, int>> RunEpochs(const std::vector<std::tuple<int, int
     const Eigen::Vector3d r_enu(1.0 * k, 0.2 * k, 0.0);
     const Eigen::Vector3d r = f.EnuToEcef(r_enu);
     const Eigen::Vector3d r_pred =
-        f.EnuToEcef(r_enu + predict_sigma_m * Eigen::Vector3d(g(rng), g(rng), g(rng)));
+        f.EnuToEcef(r_enu + 0.1 * k * velocity_error_enu_mps +
+                    predict_sigma_m * Eigen::Vector3d(g(rng), g(rng), g(rng)));
     const double clock_m = 300.0 * k + 5.0 * std::sin(k);  // rover minus base clock, in m
     for (const auto& [e, s, c] : slips) {
       if (e == k) amb[s] += c;
@@ -61,6 +66,7 @@ std::vector<std::pair<int, int>> RunEpochs(const std::vector<std::tuple<int, int
       x.sd_phase_cycles = (sd_true + clock_m) / kLambda + amb[i] + 0.01 * g(rng);
       x.sd_range_m = (sky.sats[i] - r_pred).norm() - (sky.sats[i] - base).norm();
       x.lli_slip = lli_epoch != nullptr && (*lli_epoch)[k] && i == 0;
+      if (with_los) x.los_unit = (sky.sats[i] - r_pred).normalized();
       sig.push_back(x);
     }
     const TdSlipResult res = det.Detect(t, sig);
@@ -91,6 +97,24 @@ TEST(TdSlipDetector, CodeQualityPredictionCannotSeeOneCycle) {
   // With a 1 m predicted position (a code solution) the clean data already raise flags: the
   // method needs the LIO's prediction.
   EXPECT_FALSE(RunEpochs({}, 1.0).empty());
+}
+
+TEST(TdSlipDetector, DisplacementFitAbsorbsAWrongPredictedVelocity) {
+  // The prediction runs 1.5 m/s off along the road (0.15 m = 0.8 cycles between epochs): the
+  // median alone flags the clean signals; the clock + displacement fit flags exactly the slips.
+  const Eigen::Vector3d dv(1.2, -0.9, 0.2);
+  const std::vector<std::tuple<int, int, double>> slips = {{5, 3, 1.0}, {8, 6, -5.0}, {12, 1, 1.0}};
+  const std::vector<std::pair<int, int>> want = {{5, 3}, {8, 6}, {12, 1}};
+  TdSlipOptions no_fit;
+  no_fit.fit_min_signals = 0;
+  EXPECT_GT(RunEpochs({}, 0.01, nullptr, dv, true, no_fit).size(), 20u);
+  EXPECT_TRUE(RunEpochs({}, 0.01, nullptr, dv, true).empty());
+  EXPECT_EQ(RunEpochs(slips, 0.01, nullptr, dv, true), want);
+  // Two slips in one epoch (7 of 8 signals left after the first is dropped): both found.
+  EXPECT_EQ(RunEpochs({{6, 2, 1.0}, {6, 5, -1.0}}, 0.01, nullptr, dv, true),
+            (std::vector<std::pair<int, int>>{{6, 2}, {6, 5}}));
+  // A good prediction: the prior keeps dx near 0 and the result is the median test's.
+  EXPECT_EQ(RunEpochs(slips, 0.01, nullptr, Eigen::Vector3d::Zero(), true), want);
 }
 
 TEST(TdSlipDetector, LliPassesThroughAndFewSatellitesAreUndetermined) {
