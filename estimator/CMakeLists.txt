@@ -52,6 +52,8 @@ canyon_library(canyon_estimator
     tdla/cn0_template.cc
     tdla/pose_graph.cc
     tdla/tdla_window.cc
+    tdla/tdla_epoch_prep.cc
+    tdla/tdla_fix.cc
     tdla/tdla_run.cc
     lidar/lidar_extrinsic.cc
     lidar/scan_cloud.cc

@@ -1,0 +1,319 @@
+// TdlaWindow::Impl::Prepare: one GNSS epoch made ready for the window (satellite states, SD
+// observations, NLOS exclusion, cycle slips, the DD code / carrier / Doppler factors).
+#include "estimator/tdla/tdla_window_impl.h"
+
+namespace canyon::tdla {
+
+std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
+                                                 const lio::WindowFrame& c, double* offset,
+                                                 const GnssEpochInput& in, TdlaStats* st) {
+  ++st->epochs;
+  if (in.base == nullptr) {
+    ++st->epochs_without_base;
+    return nullptr;
+  }
+  auto ep = std::make_unique<Epoch>();
+  const std::map<SatId, SatState> rover_states = ComputeSatStates(*in.rover, *eph, band);
+  if (!base_states_time || *base_states_time != in.base->time) {
+    base_states = ComputeSatStates(*in.base, *eph, band);
+    base_states_time = in.base->time;
+  }
+  ep->sd = BuildSdEpoch(*in.rover, *in.base, rover_states, base_states, p_base, plan, rtk);
+  SdEpoch& e = ep->sd;
+  const double span = c.t - kf.t;
+  auto alpha_at = [&](GpsTime t) { return span > 0 ? std::clamp((t - kf.t) / span, 0.0, 1.0) : 1.0; };
+  ep->link.lever_arm_body_m = lever;
+  ep->link.R_enu_to_ecef = frame.R_enu_to_ecef();
+  ep->link.origin_ecef_m = frame.origin_ecef();
+  ep->link.alpha = alpha_at(in.rover->time);
+  ep->pose_k = kf.pose;
+  ep->pose_k1 = c.pose;
+  ep->offset = o.map_offset ? offset : nullptr;
+  Eigen::Vector3d p_enu = AntennaWorldEnu<double>(kf.pose, c.pose, ep->offset, ep->link);
+  UpdateRover(frame.EnuToEcef(p_enu), rtk, &e);
+  // Reception time = tag - receiver clock (median of code minus modelled range).
+  std::vector<double> clk;
+  for (size_t i = 0; i < e.obs.size(); ++i) {
+    if (e.above_mask[i] && std::isfinite(e.obs[i].code_rover_m)) {
+      clk.push_back((e.obs[i].code_rover_m - e.obs[i].range_rover_m) / kSpeedOfLight);
+    }
+  }
+  const double dt_r = clk.size() >= 3 ? Median(clk) : 0.0;
+  ep->t = in.rover->time.PlusSeconds(std::abs(dt_r) < 1e-2 ? -dt_r : 0.0);
+  ep->link.alpha = alpha_at(ep->t);
+  p_enu = AntennaWorldEnu<double>(kf.pose, c.pose, ep->offset, ep->link);
+  const Eigen::Vector3d p_ecef = frame.EnuToEcef(p_enu);
+  // The NLOS map's frame: the world (graph poses) when corrected, else the LIO's map.
+  const Eigen::Vector3d p_map_enu =
+      o.corrected_map ? p_enu : AntennaEnu<double>(kf.pose, c.pose, ep->link);
+  UpdateRover(p_ecef, rtk, &e);
+  const int n = static_cast<int>(e.obs.size());
+
+  // Satellite records.
+  std::map<SatId, size_t> rec;
+  for (int i = 0; i < n; ++i) {
+    if (rec.count(e.obs[i].sat) != 0) continue;
+    rec[e.obs[i].sat] = ep->sats.size();
+    RtkSatRecord r;
+    r.sat = e.obs[i].sat;
+    r.azimuth_deg = e.azimuth_rad[i] * kRadToDeg;
+    r.elevation_deg = e.obs[i].elevation_rad * kRadToDeg;
+    ep->sats.push_back(r);
+  }
+  // NLOS exclusion on the point-cloud map.
+  auto t0 = Clock::now();
+  std::vector<bool> nlos(n, false);
+  {
+    std::set<SatId> seen;
+    for (int i = 0; i < n; ++i) {
+      if (e.obs[i].elevation_rad > 0 && seen.insert(e.obs[i].sat).second) {
+        cn0_provisional.Add(e.obs[i].elevation_rad, Cn0Of(*in.rover, e.obs[i]));
+      }
+    }
+  }
+  if (o.nlos_exclusion && map.NumKeyframes() == 0 && o.nlos.cn0_only_margin_db > 0) {
+    // No map yet (the first keyframes): the C/N0 alone, against the provisional template.
+    std::set<SatId> done;
+    for (int i = 0; i < n; ++i) {
+      const double el = e.obs[i].elevation_rad;
+      const std::optional<double> los_cn0 = cn0_provisional.At(el);
+      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+      nlos[i] = el > 0 && los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+      if (nlos[i] && done.insert(e.obs[i].sat).second) {
+        ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
+        ++ep->nlos;
+      }
+    }
+  }
+  if (o.nlos_exclusion && map.NumKeyframes() > 0) {
+    // Every tracked satellite is classified, also those below the elevation mask (flagged in
+    // satellites.csv; the mask leaves them out of the solution anyway).
+    std::map<SatId, bool> blocked;
+    for (int i = 0; i < n; ++i) {
+      if (!(e.obs[i].elevation_rad > 0)) continue;
+      auto it = blocked.find(e.obs[i].sat);
+      if (it == blocked.end()) {
+        const double el = e.obs[i].elevation_rad;
+        const LosClass c = map.Classify(p_map_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
+        const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+        bool b = c == LosClass::kBlocked;
+        if (c == LosClass::kClear) cn0_template.Add(el, cn0);
+        const std::optional<double> los_cn0 = cn0_template.At(el);
+        const bool cn0_known = los_cn0 && std::isfinite(cn0);
+        if (c == LosClass::kBlockedAboveMap) {
+          // Above the LiDAR's view the wall is a guess: NLOS when the C/N0 is low too.
+          b = !o.nlos.open_top_needs_low_cn0 || !cn0_known || cn0 < *los_cn0 - o.nlos.cn0_margin_db;
+        } else if (c == LosClass::kClear && cn0_known && o.nlos.cn0_only_margin_db > 0) {
+          // No map evidence (the blocking wall is outside the map): a C/N0 far below the
+          // line-of-sight level still marks a reflected signal.
+          b = cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+        }
+        it = blocked.emplace(e.obs[i].sat, b).first;
+        if (b) {
+          ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
+          ++ep->nlos;
+        }
+      }
+      nlos[i] = it->second;
+    }
+  }
+  st->nlos_excluded += ep->nlos;
+  st->nlos_s += Since(t0);
+  // Cycle slips: LLI, and the triple difference on the predicted state (not in 3dla-cl).
+  std::vector<bool> slip(n, false);
+  std::vector<int> td_index(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const SdObservation& s = e.obs[i];
+    if (!s.has_phase()) continue;
+    td_index[i] = static_cast<int>(ep->td.size());
+    ep->td.push_back({s.sat.Index() * 2 + s.frequency, s.sd_phase_cycles(), s.wavelength_m,
+                      s.range_rover_m - s.range_base_m, ((s.lli_rover | s.lli_base) & 1) != 0,
+                      s.los_rover_ecef, !nlos[i]});
+  }
+  if (o.lidar_slip_detection) {
+    const TdSlipResult r = slips.Detect(ep->t, ep->td);
+    for (int i = 0; i < n; ++i) {
+      if (td_index[i] >= 0) slip[i] = r.slip[td_index[i]];
+    }
+    ep->td_slips = r.num_td_slips;
+    st->td_slips += r.num_td_slips;
+    st->lli_slips += r.num_lli_slips;
+  } else {
+    for (int i = 0; i < n; ++i) {
+      if (td_index[i] >= 0) slip[i] = ep->td[td_index[i]].lli_slip;
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    ep->slips += slip[i] ? 1 : 0;
+    const int key = e.obs[i].sat.Index() * 4 + e.obs[i].frequency;
+    if (slipped_since_keyframe.count(key) != 0) slip[i] = true;
+    if (slip[i]) slipped_since_keyframe.insert(key);
+  }
+  std::vector<bool> usable_code(n), usable_phase(n);
+  for (int i = 0; i < n; ++i) {
+    const SdObservation& s = e.obs[i];
+    usable_code[i] = e.above_mask[i] && s.has_code() && !nlos[i] && !e.Excluded(i);
+    auto sus = suspect_until.find(s.sat.Index());
+    usable_phase[i] = usable_code[i] && s.has_phase() &&
+                      (sus == suspect_until.end() || ep->t > sus->second);
+  }
+  // Per observation: DD satellite data and the SD code variance (C/N0 and elevation).
+  std::vector<DdSatellite> dsat(n);
+  std::vector<double> var_sd(n, 1.0);
+  std::vector<ReceiverSignal> rover_sig(n);
+  for (int i = 0; i < n; ++i) {
+    const SdObservation& s = e.obs[i];
+    const RangeModel m = ModelRange(e.rover_sat[i], p_ecef, ep->t);
+    dsat[i].sat_ecef_m = e.rover_sat[i].pos_ecef_m;
+    dsat[i].rover_range_correction_m = s.range_rover_m - m.geometric_m;
+    dsat[i].base_range_m = s.range_base_m;
+    rover_sig[i] = {s.elevation_rad, Cn0Of(*in.rover, s)};
+    var_sd[i] = SdCodeVarianceM2(o.weights, rover_sig[i], {e.base_elevation_rad[i], Cn0Of(*in.base, s)});
+  }
+  auto mark_used = [&](int i) { ep->sats[rec[e.obs[i].sat]].used = true; };
+  // DD code.
+  for (const DdPair& p : FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps)) {
+    const SdObservation& s = e.obs[p.sat];
+    const SdObservation& w = e.obs[p.master];
+    DdCodeMeasurement m;
+    m.link = ep->link;
+    m.s = dsat[p.sat];
+    m.w = dsat[p.master];
+    m.dd_code_m = s.sd_code_m() - w.sd_code_m();
+    m.sigma_m = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], 1.0).code_m;
+    const double v = DdCodeResidual(m, kf.pose, c.pose, ep->offset) * m.sigma_m;
+    if (!std::isfinite(v) || std::abs(v) > o.max_code_innovation_m) {
+      ++st->code_gated;
+      continue;
+    }
+    Residual r;
+    if (ep->offset != nullptr) {
+      r.cost.reset(CreateDdCodeFactorWithOffset(m));
+      r.blocks = {kf.pose, c.pose, ep->offset};
+    } else {
+      r.cost.reset(CreateDdCodeFactor(m));
+      r.blocks = {kf.pose, c.pose};
+    }
+    r.loss = &huber;
+    ep->res.push_back(std::move(r));
+    ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);
+    ++ep->code_pairs;
+    mark_used(p.sat);
+    mark_used(p.master);
+  }
+  // DD carrier with one ambiguity block per pair, linked to the previous kept epoch.
+  for (const DdPair& p : FormDdPairs(e.obs, usable_phase, rtk.qzss_with_gps)) {
+    const SdObservation& s = e.obs[p.sat];
+    const SdObservation& w = e.obs[p.master];
+    if (std::abs(s.wavelength_m - w.wavelength_m) > 1e-9) continue;
+    auto a = std::make_unique<Amb>();
+    a->key = {s.sat.Index(), w.sat.Index(), s.frequency};
+    for (int i : {p.sat, p.master}) {
+      // With NLOS exclusion the map-clear template only (the provisional one, of every
+      // satellite, sits lower); without it (3dla) there is no map: every satellite's.
+      const std::optional<double> los_cn0 =
+          (o.nlos_exclusion ? cn0_template : cn0_provisional).At(e.obs[i].elevation_rad);
+      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+      if (!std::isfinite(cn0)) continue;  // not reported: no evidence either way
+      // Before any template (the first epochs) a signal cannot be judged: not fixed yet.
+      a->cn0_deficit_db = std::max(a->cn0_deficit_db,
+                                   los_cn0 ? *los_cn0 - cn0 : std::numeric_limits<double>::infinity());
+    }
+    a->sat_obs = p.sat;
+    a->master_obs = p.master;
+    DdCarrierMeasurement& m = a->m;
+    m.link = ep->link;
+    m.s = dsat[p.sat];
+    m.w = dsat[p.master];
+    m.dd_phase_cycles = s.sd_phase_cycles() - w.sd_phase_cycles();
+    m.wavelength_m = s.wavelength_m;
+    const DdSigmas sig = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], s.wavelength_m);
+    m.sigma_m = sig.phase_m;
+    auto last = last_amb.find(a->key);
+    const bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s &&
+                      !slip[p.sat] && !slip[p.master];
+    a->value = link ? last->second.amb->value : DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
+    Residual r;
+    if (ep->offset != nullptr) {
+      r.cost.reset(CreateDdCarrierFactorWithOffset(m));
+      r.blocks = {kf.pose, c.pose, ep->offset, &a->value};
+    } else {
+      r.cost.reset(CreateDdCarrierFactor(m));
+      r.blocks = {kf.pose, c.pose, &a->value};
+    }
+    r.loss = &phase_huber;
+    a->res_index = static_cast<int>(ep->res.size());
+    ep->res.push_back(std::move(r));
+    a->chain_start = link ? last->second.amb->chain_start : ep->t;
+    if (link) {
+      a->linked_to = last->second.amb;
+      Residual l;
+      l.loss = &phase_huber;
+      l.cost.reset(CreateAmbiguityFactor(sig.ambiguity_cycles));
+      l.blocks = {&a->value, &last->second.amb->value};
+      ep->res.push_back(std::move(l));
+    }
+    ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);
+    RtkSatRecord& rs = ep->sats[rec[s.sat]];
+    rs.master[s.frequency] = w.sat;
+    rs.signal[s.frequency] = e.carrier_code[p.sat];
+    RtkSatRecord& rw = ep->sats[rec[w.sat]];
+    rw.master[s.frequency] = w.sat;
+    rw.signal[s.frequency] = e.carrier_code[p.master];
+    mark_used(p.sat);
+    mark_used(p.master);
+    ep->ambs.push_back(std::move(a));
+  }
+  // Doppler with one clock drift block.
+  if (o.use_doppler) {
+    const Eigen::Map<const Eigen::Vector3d> v_k1(c.speed_bias), bg(c.speed_bias + 6);
+    const Eigen::Vector3d v_ecef = frame.R_enu_to_ecef() * v_k1;
+    const Eigen::Vector3d omega = Gyro(ep->t) - bg;
+    std::vector<double> drift0;
+    std::vector<DopplerMeasurement> ms;
+    for (int i = 0; i < n; ++i) {
+      const SdObservation& s = e.obs[i];
+      if (!usable_code[i] || !std::isfinite(s.doppler_rover_hz) || s.wavelength_m <= 0) continue;
+      DopplerMeasurement m;
+      m.link = ep->link;
+      m.sat_ecef_m = e.rover_sat[i].pos_ecef_m;
+      m.sat_vel_ecef_mps = e.rover_sat[i].vel_ecef_mps;
+      m.sat_clock_drift_s_per_s = e.rover_sat[i].clock_drift_s_per_s;
+      m.omega_body_radps = omega;
+      m.doppler_hz = s.doppler_rover_hz;
+      m.wavelength_m = s.wavelength_m;
+      m.sigma_mps = DopplerSigmaMps(o.weights, rover_sig[i]);
+      const Eigen::Vector3d u = (m.sat_ecef_m - p_ecef).normalized();
+      drift0.push_back(-m.wavelength_m * m.doppler_hz - u.dot(m.sat_vel_ecef_mps - v_ecef) +
+                       kSpeedOfLight * m.sat_clock_drift_s_per_s);
+      ms.push_back(m);
+    }
+    if (!ms.empty()) {
+      ep->has_drift = true;
+      ep->drift = Median(drift0);
+      // Gate gross Doppler outliers against the prediction (10 sigma, at least 5 m/s).
+      for (size_t k = 0; k < ms.size(); ++k) {
+        if (std::abs(drift0[k] - ep->drift) > std::max(5.0, 10.0 * ms[k].sigma_mps)) continue;
+        Residual r;
+        r.cost.reset(CreateDopplerFactor(ms[k]));
+        r.loss = &huber;
+        r.blocks = {kf.pose, c.pose, kf.speed_bias, c.speed_bias, &ep->drift};
+        ep->res.push_back(std::move(r));
+      }
+    }
+  }
+  if (ep->code_pairs < o.min_epoch_code_pairs) {
+    // Too few satellites to see an outlier among them: with the map offset free to follow
+    // them, one reflected code would move the solution. The epoch is left to the LIO.
+    ep->res.clear();
+    ep->ambs.clear();
+    ep->has_drift = false;
+    ep->real_information = 0.0;
+    for (RtkSatRecord& r : ep->sats) r.used = false;
+  }
+  if (ep->code_pairs < 3) ++st->epochs_few_sats;
+  ++st->epochs_attached;
+  return ep;
+}
+
+}  // namespace canyon::tdla

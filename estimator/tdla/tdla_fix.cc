@@ -1,0 +1,172 @@
+// TdlaWindow::Impl::Solved: after the window's solve, the float ambiguities and their
+// covariance, LAMBDA with the fix gates, the fixed solution and its validation.
+#include "estimator/tdla/tdla_window_impl.h"
+
+namespace canyon::tdla {
+
+void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
+  TdlaFrameOutput& out = cur->out;
+  Epoch* ep = cur->epochs.empty() ? nullptr : cur->epochs.back().get();
+  // Frame antenna from the solved pose (the frame's own time: alpha = 1).
+  out.p_antenna_enu_m = FrameAntennaWorld(cur->pose, cur->offset.data());
+  out.quality = RtkQuality::kSingle;
+  if (ep == nullptr) return;
+  out.has_gnss = true;
+  out.sats = ep->sats;
+  out.num_nlos = ep->nlos;
+  out.num_slips = ep->slips;
+  out.num_td_slips = ep->td_slips;
+  out.num_ambiguities = static_cast<int>(ep->ambs.size());
+  std::set<int> carrier_sats;
+  for (const auto& a : ep->ambs) {
+    carrier_sats.insert(a->sat_obs);
+    carrier_sats.insert(a->master_obs);
+  }
+  out.num_sats = static_cast<int>(carrier_sats.size());
+  if (ep->code_pairs < 3 && ep->ambs.size() < 3) return;  // too little GNSS: the LIO's pose
+  out.quality = RtkQuality::kFloat;
+  // Post-fit DD carrier residuals: a pair above the threshold is an outlier (an undetected
+  // NLOS or slip); its satellite (or the master, when most of its pairs are bad) loses its
+  // carrier for carrier_suspect_s, and the pair is left out of the fix.
+  {
+    std::map<int, int> bad_per_master, pairs_per_master;
+    for (auto& a : ep->ambs) {
+      const Residual& r = ep->res[a->res_index];
+      double rr = 0.0;
+      if (r.id == nullptr || !problem->EvaluateResidualBlock(r.id, false, nullptr, &rr, nullptr)) continue;
+      a->outlier = std::abs(rr * a->m.sigma_m) > o.max_phase_residual_m;
+      ++pairs_per_master[a->master_obs];
+      if (a->outlier) ++bad_per_master[a->master_obs];
+    }
+    for (auto& a : ep->ambs) {
+      if (!a->outlier) continue;
+      ++st->phase_outliers;
+      const bool master_bad = 2 * bad_per_master[a->master_obs] > pairs_per_master[a->master_obs];
+      const SatId bad = ep->sd.obs[master_bad ? a->master_obs : a->sat_obs].sat;
+      suspect_until[bad.Index()] = ep->t.PlusSeconds(o.carrier_suspect_s);
+    }
+  }
+  // Information of the window (all blocks, tangent space).
+  std::vector<double*> blocks;
+  problem->GetParameterBlocks(&blocks);
+  Result<WindowInformation> wi = ComputeInformation(problem, blocks, {});
+  if (!wi) return;
+  std::map<const double*, int> col;
+  for (size_t k = 0; k < blocks.size(); ++k) col[blocks[k]] = wi->block_offset[k];
+  const int pcol = col.count(cur->pose) ? col[cur->pose] : -1;
+  const int ocol = o.map_offset && col.count(cur->offset.data()) ? col[cur->offset.data()] : -1;
+  const Eigen::MatrixXd& H = wi->H;
+  // Position covariance of the frame: of its world position, translation (+ map offset).
+  if (pcol >= 0) {
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(H);
+    if (ldlt.info() == Eigen::Success) {
+      Eigen::MatrixXd E = Eigen::MatrixXd::Zero(H.rows(), 3);
+      for (int k = 0; k < 3; ++k) {
+        E(pcol + k, k) = 1.0;
+        if (ocol >= 0) E(ocol + k, k) = 1.0;
+      }
+      const Eigen::MatrixXd C = E.transpose() * ldlt.solve(E);
+      for (int k = 0; k < 3; ++k) out.sigma_enu_m(k) = std::sqrt(std::max(0.0, C(k, k)));
+    }
+  }
+  if (!out.sigma_enu_m.allFinite() || out.sigma_enu_m.maxCoeff() <= 0) out.sigma_enu_m.setConstant(1.0);
+  std::vector<Amb*> fixable;
+  for (auto& am : ep->ambs) {
+    // Partial fixing: a pair with a weak signal (an NLOS the map missed has its excess path in
+    // the float ambiguity) stays float, and so does a chain just (re)started (a slip, a new
+    // satellite, a reflection switching on) until it is min_lock_s old (RTKLIB's minimum lock
+    // count, in seconds).
+    if (!am->outlier && am->cn0_deficit_db <= o.fix_max_cn0_deficit_db &&
+        ep->t - am->chain_start >= o.min_lock_s) {
+      fixable.push_back(am.get());
+    }
+  }
+  if (static_cast<int>(fixable.size()) < o.min_fix_ambiguities) return;
+  std::vector<int> amb_cols;
+  Eigen::VectorXd a(static_cast<int>(fixable.size()));
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    amb_cols.push_back(col[&fixable[k]->value]);
+    a(static_cast<int>(k)) = fixable[k]->value;
+  }
+  ++st->fix_attempts;
+  Result<WindowFix> fix = FixWindowAmbiguities(H, amb_cols, a, lambda_options, o.min_fix_ambiguities);
+  if (!fix) return;
+  out.ratio = fix->ratio;
+  out.adop_cycles = fix->adop_cycles;
+  // ADOP without the virtual satellites.
+  {
+    std::vector<ceres::ResidualBlockId> all, non_vs;
+    problem->GetResidualBlocks(&all);
+    for (auto id : all) {
+      if (vs_ids.count(id) == 0) non_vs.push_back(id);
+    }
+    if (non_vs.size() < all.size()) {
+      Result<WindowInformation> w2 = ComputeInformation(problem, blocks, non_vs);
+      if (w2) {
+        Result<Eigen::MatrixXd> Q = AmbiguityCovariance(w2->H, amb_cols);
+        if (Q) {
+          Result<double> ad = AdopOf(*Q);
+          if (ad) out.adop_no_vs_cycles = *ad;
+        }
+      }
+    } else {
+      out.adop_no_vs_cycles = out.adop_cycles;
+    }
+  }
+  // The ratio test alone passes weak models (few ambiguities, ADOP near a cycle after an
+  // outage): a fix also needs the ADOP below max_adop_cycles and the bootstrapped success rate
+  // (Teunissen 1998) at least min_success_rate.
+  if (fix->fixed && (fix->success_rate_bootstrap < o.min_success_rate ||
+                     fix->adop_cycles > o.max_adop_cycles)) {
+    ++st->fixes_rejected;
+    return;
+  }
+  if (!fix->fixed || pcol < 0) return;
+  // The fixed solution: the frame's and the keyframe's positions conditioned on the integers;
+  // rejected when a DD carrier residual stays above the threshold.
+  std::map<int, int> xpos;
+  for (size_t k = 0; k < fix->x_columns.size(); ++k) xpos[fix->x_columns[k]] = static_cast<int>(k);
+  auto shifted = [&](const double* pose) {
+    std::array<double, 7> p;
+    std::copy(pose, pose + 7, p.begin());
+    auto it = col.find(pose);
+    if (it != col.end()) {
+      for (int k = 0; k < 3; ++k) p[k] += fix->dx(xpos[it->second + k]);
+    }
+    return p;
+  };
+  const std::array<double, 7> pk = shifted(ep->pose_k), pc = shifted(cur->pose);
+  std::array<double, 3> off = cur->offset;
+  if (ocol >= 0) {
+    for (int k = 0; k < 3; ++k) off[k] += fix->dx(xpos[ocol + k]);
+  }
+  const double* offp = ep->offset != nullptr ? off.data() : nullptr;
+  double worst = 0.0;
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    const Amb& am = *fixable[k];
+    const double r = DdCarrierResidual(am.m, pk.data(), pc.data(),
+                                       static_cast<double>(fix->integers(static_cast<int>(k))), offp);
+    worst = std::max(worst, std::abs(r * am.m.sigma_m / am.m.wavelength_m));
+  }
+  if (!(worst <= o.max_fixed_phase_residual_cycles)) {
+    ++st->fixes_rejected;
+    return;
+  }
+  ++st->fixes;
+  out.quality = RtkQuality::kFix;
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    cur->fixed.emplace_back(fixable[k], static_cast<double>(fix->integers(static_cast<int>(k))));
+  }
+  out.p_antenna_enu_m = FrameAntennaWorld(pc.data(), off.data());
+  std::map<SatId, size_t> rec;
+  for (size_t k = 0; k < out.sats.size(); ++k) rec[out.sats[k].sat] = k;
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    const Amb& am = *fixable[k];
+    const SdObservation& s = ep->sd.obs[am.sat_obs];
+    const SdObservation& w = ep->sd.obs[am.master_obs];
+    out.sats[rec[s.sat]].fixed_ambiguity[s.frequency] = fix->integers(static_cast<int>(k));
+    out.sats[rec[w.sat]].fixed_ambiguity[s.frequency] = 0;
+  }
+}
+
+}  // namespace canyon::tdla
