@@ -101,6 +101,7 @@ void TdlaWindow::OnLidarMatches(const lio::WindowFrame& current,
       static_cast<int>(obs.size()), m.o.vs.points_per_keyframe,
       m.o.vs.seed ^ (static_cast<uint64_t>(current.id) * 0x9E3779B97F4A7C15ULL));
   const double w = VsBalanceWeight({info, static_cast<int>(pick.size()), m.o.vs.sigma_m, m.o.vs.vs_weight});
+  if (!(w > 0.0)) return;  // no real satellite in the frame: nothing to balance
   for (int i : pick) {
     VirtualSatellite v;
     v.p_lidar_m = obs[i].p_lidar_m;

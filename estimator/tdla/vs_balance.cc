@@ -10,7 +10,7 @@ namespace canyon::tdla {
 
 double VsBalanceWeight(const VsBalanceInput& in) {
   if (in.num_virtual <= 0 || !(in.vs_weight > 0.0)) return 0.0;
-  if (!(in.real_information > 0.0)) return 1.0;
+  if (!(in.real_information > 0.0)) return 0.0;
   const double i_vs = in.num_virtual / (in.vs_sigma_m * in.vs_sigma_m);
   return in.vs_weight * in.real_information / i_vs;
 }

@@ -11,7 +11,10 @@
 // vs_weight * I_real. With the row count as the information measure (all sigmas equal) this
 // is w = vs_weight * n_real / n_virtual, the printed ratio inverted. vs_weight = 0 switches the
 // VS off; `--vs-weight` sets it (Fig. 11: 0 .. 2.5). With no real rows (a GNSS outage) the
-// VS keep their own weight (w = 1): then nothing needs balancing.
+// VS are off too (w = 0): they balance real satellites, and without any they would only count
+// the LIO's own LiDAR matches a second time. (Until session 6 they kept w = 1 then; in
+// urban_canyon_2 that doubled LiDAR weight, carried by the marginalisation prior into the next
+// GNSS epochs, was part of a window runaway: 15 m/s velocity error 20 s after an outage.)
 #pragma once
 
 #include <cstdint>

@@ -67,14 +67,15 @@ TEST(VsBalance, TotalInformationEqualsWeightTimesReal) {
   // Equal sigmas: w = vs_weight * n_real / n_virtual (eq. 23 as printed, inverted).
   VsBalanceInput eq{10 / (0.05 * 0.05), 200, 0.05, 1.0};
   EXPECT_NEAR(VsBalanceWeight(eq), 10.0 / 200.0, 1e-12);
-  // More real satellites -> more VS weight; vs_weight 0 switches them off; no real rows -> 1.
+  // More real satellites -> more VS weight; vs_weight 0 switches them off; no real rows -> 0
+  // (nothing to balance: they would only count the LIO's LiDAR matches twice).
   VsBalanceInput more = eq;
   more.real_information *= 2;
   EXPECT_GT(VsBalanceWeight(more), VsBalanceWeight(eq));
   eq.vs_weight = 0;
   EXPECT_EQ(VsBalanceWeight(eq), 0.0);
   VsBalanceInput outage{0.0, 200, 0.05, 1.0};
-  EXPECT_EQ(VsBalanceWeight(outage), 1.0);
+  EXPECT_EQ(VsBalanceWeight(outage), 0.0);
 }
 
 TEST(VsBalance, RandomSelectionDistinctDeterministic) {
