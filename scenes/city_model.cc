@@ -17,19 +17,19 @@ std::vector<double> VehicleTrack::CumulativeArc() const {
 
 void VehicleTrack::Finalize() { arc_m_ = CumulativeArc(); }
 
-double VehicleTrack::Length() const {
-  const size_t expected = points_enu_m.size() + (closed && points_enu_m.size() > 2 ? 1 : 0);
-  if (arc_m_.size() == expected && !arc_m_.empty()) return arc_m_.back();
-  return CumulativeArc().back();
+bool VehicleTrack::ArcCached() const {
+  const size_t n = points_enu_m.size();
+  return !arc_m_.empty() && arc_m_.size() == n + (closed && n > 2 ? 1 : 0);
 }
+
+double VehicleTrack::Length() const { return ArcCached() ? arc_m_.back() : CumulativeArc().back(); }
 
 Eigen::Vector2d VehicleTrack::PointAt(double s) const {
   const size_t n = points_enu_m.size();
   if (n == 0) return Eigen::Vector2d::Zero();
   if (n == 1) return points_enu_m.front();
-  const size_t expected = n + (closed && n > 2 ? 1 : 0);
   std::vector<double> local;
-  const std::vector<double>& arc = arc_m_.size() == expected ? arc_m_ : (local = CumulativeArc());
+  const std::vector<double>& arc = ArcCached() ? arc_m_ : (local = CumulativeArc());
   const double total = arc.back();
   if (closed && total > 0.0) {
     s = std::fmod(s, total);

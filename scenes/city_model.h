@@ -62,6 +62,7 @@ struct VehicleTrack {
  private:
   std::vector<double> arc_m_;  // arc length at each point (closed: plus the closing point)
   std::vector<double> CumulativeArc() const;
+  bool ArcCached() const;  // arc_m_ matches the points (Finalize was called after they were set)
 };
 
 struct Vehicle {
