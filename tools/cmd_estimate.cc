@@ -48,6 +48,7 @@ struct EstimateArgs {
   int pcm_window = 60;            // 3dla-ne: --pcm-window
   double vs_weight = 1.0;         // 3dla*: --vs-weight
   double doppler_ratio = 1.0;     // 3dla*: --doppler-ratio
+  double code_outlier_sigma = 0.0;  // 3dla*: --code-outlier-sigma
   std::string map_offset = "on";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
 };
@@ -171,7 +172,7 @@ int RunEstimate(EstimateArgs a) {
     return RunTdlaEstimate({a.method, a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
                             a.elevation_mask_deg, a.init_pose, a.lio_window,
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
-                            a.doppler_ratio, a.map_offset});
+                            a.doppler_ratio, a.map_offset, a.code_outlier_sigma});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -292,6 +293,11 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--map-offset", a->map_offset,
                   "3dla*: on = the GNSS sees the LIO map pose plus a random-walking offset; off = "
                   "the map pose itself (the paper)")
+      ->capture_default_str();
+  app->add_option("--code-outlier-sigma", a->code_outlier_sigma,
+                  "3dla*: a post-fit DD code residual beyond this many sigmas takes its satellite out "
+                  "for 5 s (0 = off)")
+      ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
   app->add_option("--lio-max-duration", a->lio_max_duration_s, "lio: process only this many seconds (0: all)");
 }

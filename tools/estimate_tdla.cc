@@ -199,6 +199,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.corrected_map = in.nlos_map != "drifted";
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
   req.window.map_offset = in.map_offset == "on";
+  req.window.max_code_residual_sigma = in.code_outlier_sigma;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -218,6 +219,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));
   if (in.map_offset != "on" && in.map_offset != "off") {
     return ReportError(BadInput("--map-offset must be 'on' or 'off'"));
+  }
+  if (!std::isfinite(in.code_outlier_sigma) || in.code_outlier_sigma < 0) {
+    return ReportError(BadInput("--code-outlier-sigma must be >= 0 (0 = off)"));
   }
   if (!std::isfinite(in.doppler_ratio) || in.doppler_ratio <= 0) {
     return ReportError(BadInput("--doppler-ratio must be > 0"));

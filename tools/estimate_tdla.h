@@ -35,6 +35,7 @@ struct TdlaEstimateInputs {
   std::string nlos_map = "corrected";  // --nlos-map corrected | drifted (3dla-ne)
   double doppler_ratio = 1.0;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
   std::string map_offset = "on";  // --map-offset on | off (3dla methods)
+  double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -152,7 +152,9 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   std::vector<bool> usable_code(n), usable_phase(n);
   for (int i = 0; i < n; ++i) {
     const SdObservation& s = e.obs[i];
-    usable_code[i] = e.above_mask[i] && s.has_code() && !nlos[i] && !e.Excluded(i);
+    auto code_sus = code_suspect_until.find(s.sat.Index());
+    usable_code[i] = e.above_mask[i] && s.has_code() && !nlos[i] && !e.Excluded(i) &&
+                     (code_sus == code_suspect_until.end() || ep->t > code_sus->second);
     auto sus = suspect_until.find(s.sat.Index());
     usable_phase[i] = usable_code[i] && s.has_phase() &&
                       (sus == suspect_until.end() || ep->t > sus->second);
@@ -195,6 +197,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       r.blocks = {kf.pose, c.pose};
     }
     r.loss = &huber;
+    ep->code.push_back({static_cast<int>(ep->res.size()), p.sat, p.master});
     ep->res.push_back(std::move(r));
     ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);
     ++ep->code_pairs;

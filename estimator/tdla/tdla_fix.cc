@@ -25,6 +25,42 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   out.num_sats = static_cast<int>(carrier_sats.size());
   if (ep->code_pairs < 3 && ep->ambs.size() < 3) return;  // too little GNSS: the LIO's pose
   out.quality = RtkQuality::kFloat;
+  // Post-fit DD code residuals: the worst pair beyond max_code_residual_sigma (an NLOS the map
+  // missed, strong multipath) leaves the problem, and its satellite loses code and carrier for
+  // code_suspect_s (the master, when most of its pairs are beyond: then all of those leave);
+  // its pairs of this epoch stay float. One satellite per epoch: a window that is off as a
+  // whole shows large residuals everywhere, and should not lose its GNSS to that.
+  std::set<int> code_bad_obs;
+  if (o.max_code_residual_sigma > 0) {
+    std::map<int, int> bad_per_master, pairs_per_master;
+    std::vector<double> norm(ep->code.size(), 0.0);
+    int worst = -1;
+    for (size_t k = 0; k < ep->code.size(); ++k) {
+      const Residual& r = ep->res[ep->code[k].res_index];
+      double rr = 0.0;
+      if (r.id == nullptr || !problem->EvaluateResidualBlock(r.id, false, nullptr, &rr, nullptr)) continue;
+      norm[k] = std::abs(rr);
+      ++pairs_per_master[ep->code[k].master_obs];
+      if (norm[k] > o.max_code_residual_sigma) ++bad_per_master[ep->code[k].master_obs];
+      if (norm[k] > o.max_code_residual_sigma && (worst < 0 || norm[k] > norm[worst])) worst = static_cast<int>(k);
+    }
+    if (worst >= 0) {
+      const CodePair& c = ep->code[worst];
+      const bool master_bad = 2 * bad_per_master[c.master_obs] > pairs_per_master[c.master_obs];
+      const int obs = master_bad ? c.master_obs : c.sat_obs;
+      code_bad_obs.insert(obs);
+      for (size_t k = 0; k < ep->code.size(); ++k) {
+        const bool leaves = master_bad ? ep->code[k].master_obs == obs && norm[k] > o.max_code_residual_sigma
+                                       : static_cast<int>(k) == worst;
+        if (leaves) ep->res[ep->code[k].res_index].dropped = true;
+      }
+      ++st->code_outliers;
+      const int sat = ep->sd.obs[obs].sat.Index();
+      const GpsTime until = ep->t.PlusSeconds(o.code_suspect_s);
+      code_suspect_until[sat] = until;
+      suspect_until[sat] = std::max(suspect_until[sat], until);
+    }
+  }
   // Post-fit DD carrier residuals: a pair above the threshold is an outlier (an undetected
   // NLOS or slip); its satellite (or the master, when most of its pairs are bad) loses its
   // carrier for carrier_suspect_s, and the pair is left out of the fix.
@@ -43,7 +79,11 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
       ++st->phase_outliers;
       const bool master_bad = 2 * bad_per_master[a->master_obs] > pairs_per_master[a->master_obs];
       const SatId bad = ep->sd.obs[master_bad ? a->master_obs : a->sat_obs].sat;
-      suspect_until[bad.Index()] = ep->t.PlusSeconds(o.carrier_suspect_s);
+      auto& until = suspect_until[bad.Index()];
+      until = std::max(until, ep->t.PlusSeconds(o.carrier_suspect_s));
+    }
+    for (auto& a : ep->ambs) {
+      if (code_bad_obs.count(a->sat_obs) != 0 || code_bad_obs.count(a->master_obs) != 0) a->outlier = true;
     }
   }
   // Information of the window (all blocks, tangent space).

@@ -216,7 +216,8 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"lio_window_keyframes", lopt.window_keyframes},
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},
-                  {"min_fix_ambiguities", wopt.min_fix_ambiguities}};
+                  {"min_fix_ambiguities", wopt.min_fix_ambiguities},
+                  {"max_code_residual_sigma", wopt.max_code_residual_sigma}};
   j["frames"] = outs.size();
   j["keyframes"] = ls.keyframes;
   j["fixed"] = summary.fixed;
@@ -229,6 +230,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"nlos_excluded", ts.nlos_excluded}, {"td_slips", ts.td_slips},
                {"lli_slips", ts.lli_slips}, {"code_gated", ts.code_gated},
                {"phase_outliers", ts.phase_outliers},
+               {"code_outliers", ts.code_outliers},
                {"graph_optimisations", ts.graph_optimisations}};
   j["warnings"] = {{"unreadable_sweeps", unreadable}, {"empty_sweeps", ls.skipped_empty_sweeps},
                    {"nan_points_dropped", ls.nan_points_dropped},

@@ -22,6 +22,8 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (graph_window_nodes < 0) return fail("graph_window_nodes must be >= 0");
   if (!(max_phase_residual_m > 0)) return fail("max_phase_residual_m must be > 0");
   if (!(carrier_suspect_s >= 0)) return fail("carrier_suspect_s must be >= 0");
+  if (!(max_code_residual_sigma >= 0)) return fail("max_code_residual_sigma must be >= 0 (0 = off)");
+  if (!(code_suspect_s >= 0)) return fail("code_suspect_s must be >= 0");
   if (nlos_map_batch_keyframes < 1) return fail("nlos_map_batch_keyframes must be >= 1");
   if (!(map_offset_rw_m_per_sqrt_s >= 0)) return fail("map_offset_rw_m_per_sqrt_s must be >= 0");
   if (!(map_offset_rw_m_per_sqrt_m >= 0)) return fail("map_offset_rw_m_per_sqrt_m must be >= 0");
@@ -121,6 +123,8 @@ void TdlaWindow::AddToProblem(ceres::Problem* problem, const std::vector<lio::Wi
   Impl& m = *impl_;
   m.vs_ids.clear();
   auto add = [&](Residual& r) {
+    r.id = nullptr;
+    if (r.dropped) return;
     for (double* b : r.blocks) {
       if (!problem->HasParameterBlock(b)) return;
     }

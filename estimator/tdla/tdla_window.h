@@ -61,6 +61,11 @@ struct TdlaWindowOptions {
   double max_fixed_phase_residual_cycles = 0.25;
   double max_phase_residual_m = 0.03;   // post-fit DD carrier above: outlier (NLOS / slip)
   double carrier_suspect_s = 1.0;       // an outlier's satellite loses its carrier this long
+  // Post-fit DD code residual beyond this many sigmas: an outlier (0 = off, the default: on
+  // urban_canyon_1 at 4 sigma it changed little, docs/tdla.md); the worst one per epoch takes
+  // its satellite's code and carrier out for code_suspect_s.
+  double max_code_residual_sigma = 0.0;
+  double code_suspect_s = 5.0;
   int nlos_map_batch_keyframes = 5;     // keyframes added to the NLOS map together
   // Map offset (map_offset_factor.h): the GNSS sees map pose + delta, delta a random walk.
   bool map_offset = true;
@@ -107,7 +112,8 @@ struct TdlaFrameOutput {
 struct TdlaStats {
   int epochs = 0, epochs_attached = 0, epochs_without_base = 0, epochs_few_sats = 0;
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
-      lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0;
+      lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
+      code_outliers = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

@@ -60,6 +60,13 @@ struct Residual {
   std::vector<double*> blocks;
   bool vs = false;
   bool pending = false;  // handed to a marginalisation in progress
+  bool dropped = false;  // judged an outlier after its first solve: no longer in the problem
+};
+
+// A DD code factor of an epoch: its residual and the two observations it differences.
+struct CodePair {
+  int res_index = -1;
+  int sat_obs = -1, master_obs = -1;
 };
 
 struct Amb {
@@ -88,6 +95,7 @@ struct Epoch {
   SdEpoch sd;
   std::vector<TdSignal> td;
   std::vector<Residual> res;
+  std::vector<CodePair> code;
   std::vector<RtkSatRecord> sats;
 };
 
@@ -110,6 +118,7 @@ inline double Median(std::vector<double> v) {
 }
 
 inline bool Touches(const Residual& r, const std::set<const double*>& d) {
+  if (r.dropped) return false;
   for (const double* b : r.blocks) {
     if (d.count(b) != 0) return true;
   }
@@ -127,6 +136,7 @@ using window_internal::kEpochToleranceS;
 using window_internal::Median;
 using window_internal::Residual;
 using window_internal::Since;
+using window_internal::CodePair;
 using window_internal::Touches;
 
 struct TdlaWindow::Impl {
@@ -151,6 +161,7 @@ struct TdlaWindow::Impl {
   ceres::HuberLoss huber{1.0};
   ceres::HuberLoss phase_huber{3.0};
   std::map<int, GpsTime> suspect_until;  // satellite index -> carrier unused until then
+  std::map<int, GpsTime> code_suspect_until;  // satellite index -> code (and carrier) unused until then
   std::map<int64_t, std::unique_ptr<FrameRec>> frames;
   std::unique_ptr<FrameRec> cur;
   struct Last {

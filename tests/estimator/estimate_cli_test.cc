@@ -70,6 +70,10 @@ TEST(EstimateCli, BadInputExitsTwo) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("nonexistent"), std::string::npos);
   EXPECT_EQ(RunCanyon("estimate -m spp" + out).status, 2);  // neither dataset nor rover
+  // 3dla options are checked before any file is read.
+  r = RunCanyon("estimate /nonexistent -m 3dla-ne --code-outlier-sigma=-1" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--code-outlier-sigma"), std::string::npos) << r.output;
   // A rover file without a RINEX header.
   std::ofstream(dir / "garbage.obs") << "this is not a RINEX file\n";
   std::ofstream(dir / "empty.nav");

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/evaluation/evaluate.h"
+#include "core/evaluation/satellites_csv.h"
 #include "core/rinex/rinex_obs.h"
 #include "core/solution/pos_file.h"
 #include "estimator/tdla/tdla_run.h"
@@ -120,6 +122,84 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
   EXPECT_LT(m.err3d.max, 0.5);  // the LIO carries the outage
   fs::remove_all(data);
   fs::remove_all(out);
+}
+
+// An NLOS the map misses looks like a pseudorange with metres of excess delay on one satellite.
+// Written into the rover RINEX (+20 m from the 21st epoch on), its DD code residual stands out
+// after the solve: the satellite leaves code and carrier (satellites.csv used = 0) and the
+// fixed solution keeps to the truth. Without the check (max_code_residual_sigma = 0, the
+// default) the satellite stays in every epoch.
+TEST(TdlaPipeline, PseudorangeOutlierLeavesTheWindow) {
+  const fs::path data = SimulateShort(TempDir("odata"));
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  const fs::path clean = TempDir("oclean");
+  req.out = clean.string();
+  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  // The highest satellite used in 40 epochs or more that is never a master (a low one has a
+  // code sigma of metres from its C/N0, and 20 m is no outlier for it).
+  auto rows = ReadSatellitesCsv(clean / "satellites.csv");
+  ASSERT_TRUE(rows.ok()) << rows.error().ToString();
+  std::map<SatId, int> used;
+  std::map<SatId, double> elevation;
+  std::set<SatId> masters;
+  for (const SatelliteRow& r : *rows) {
+    if (r.used) ++used[r.sat];
+    elevation[r.sat] = r.elevation_deg;
+    if (r.master[0]) masters.insert(*r.master[0]);
+  }
+  SatId victim;
+  double highest = -90.0;
+  for (const auto& [sat, n] : used) {
+    if (masters.count(sat) == 0 && n >= 40 && elevation[sat] > highest) victim = sat, highest = elevation[sat];
+  }
+  ASSERT_GT(highest, 30.0);
+  auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
+  ASSERT_TRUE(rover.ok()) << rover.error().ToString();
+  const double t_fault = rover->epochs.at(20).time.tow_s();
+  for (size_t k = 20; k < rover->epochs.size(); ++k) {
+    for (SatObservation& so : rover->epochs[k].sats) {
+      if (so.sat != victim) continue;
+      for (SignalObservation& sg : so.signals) {
+        if (sg.has_code()) sg.pseudorange_m += 20.0;
+      }
+    }
+  }
+  const fs::path faulty = data / "gnss" / "rover_code_fault.obs";
+  ASSERT_TRUE(WriteRinexObs304(*rover, faulty.string()).ok());
+  req.rover = faulty.string();
+  auto used_after = [&](const fs::path& out, int* epochs) {
+    auto r = ReadSatellitesCsv(out / "satellites.csv");
+    EXPECT_TRUE(r.ok());
+    int n = 0;
+    *epochs = 0;
+    for (const SatelliteRow& row : r.ok() ? *r : std::vector<SatelliteRow>{}) {
+      if (row.sat != victim || row.time.tow_s() < t_fault + 1.0) continue;
+      ++*epochs;
+      n += row.used ? 1 : 0;
+    }
+    return n;
+  };
+  const fs::path on = TempDir("oon");
+  req.out = on.string();
+  req.window.max_code_residual_sigma = 4.0;  // off by default
+  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  int epochs_on = 0;
+  const int used_on = used_after(on, &epochs_on);
+  const fs::path off = TempDir("ooff");
+  req.out = off.string();
+  req.window.max_code_residual_sigma = 0.0;
+  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  int epochs_off = 0;
+  const int used_off = used_after(off, &epochs_off);
+  ASSERT_GE(epochs_on, 20);
+  EXPECT_LE(used_on, epochs_on / 10) << victim.ToString();
+  EXPECT_GE(used_off, epochs_off * 9 / 10) << victim.ToString();
+  const Metrics m = EvaluateRun(on, data);
+  EXPECT_LT(m.err3d.max, 0.20);
+  EXPECT_EQ(m.wrong_fixed_epochs, 0);
+  for (const fs::path& d : {data, clean, on, off}) fs::remove_all(d);
 }
 
 TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
