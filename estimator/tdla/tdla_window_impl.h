@@ -130,13 +130,13 @@ inline bool Touches(const Residual& r, const std::set<const double*>& d) {
 using window_internal::Amb;
 using window_internal::AmbKey;
 using window_internal::Clock;
+using window_internal::CodePair;
 using window_internal::Epoch;
 using window_internal::FrameRec;
 using window_internal::kEpochToleranceS;
 using window_internal::Median;
 using window_internal::Residual;
 using window_internal::Since;
-using window_internal::CodePair;
 using window_internal::Touches;
 
 struct TdlaWindow::Impl {
