@@ -2,7 +2,33 @@
 // covariance, LAMBDA with the fix gates, the fixed solution and its validation.
 #include "estimator/tdla/tdla_window_impl.h"
 
+#include <optional>
+
 namespace canyon::tdla {
+namespace {
+
+// The residual of a block in the solved problem, without its loss (nullopt: not in it).
+std::optional<double> RawResidual(ceres::Problem* problem, const Residual& r) {
+  double v = 0.0;
+  if (r.id == nullptr || !problem->EvaluateResidualBlock(r.id, false, nullptr, &v, nullptr)) return std::nullopt;
+  return v;
+}
+
+// Outlier pairs per master: when more than half of a master's pairs are outliers, the master
+// is the outlier, not the satellites.
+struct MasterVotes {
+  std::map<int, int> bad, pairs;
+  void Add(int master, bool is_bad) {
+    ++pairs[master];
+    if (is_bad) ++bad[master];
+  }
+  bool MasterBad(int master) const {
+    auto b = bad.find(master);
+    return b != bad.end() && 2 * b->second > pairs.at(master);
+  }
+};
+
+}  // namespace
 
 void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   TdlaFrameOutput& out = cur->out;
@@ -26,61 +52,53 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   if (ep->code_pairs < 3 && ep->ambs.size() < 3) return;  // too little GNSS: the LIO's pose
   out.quality = RtkQuality::kFloat;
   // Post-fit DD code residuals: the worst pair beyond max_code_residual_sigma (an NLOS the map
-  // missed, strong multipath) leaves the problem, and its satellite loses code and carrier for
-  // code_suspect_s (the master, when most of its pairs are beyond: then all of those leave);
-  // its pairs of this epoch stay float. One satellite per epoch: a window that is off as a
-  // whole shows large residuals everywhere, and should not lose its GNSS to that.
+  // missed, strong multipath) leaves the problem, and its satellite loses code (and with it
+  // the carrier, see Prepare) for code_suspect_s (the master, when most of its pairs are
+  // beyond: then all of those leave); its pairs of this epoch stay float. One satellite per
+  // epoch: a window that is off as a whole shows large residuals everywhere, and should not
+  // lose its GNSS to that.
   std::set<int> code_bad_obs;
   if (o.max_code_residual_sigma > 0) {
-    std::map<int, int> bad_per_master, pairs_per_master;
-    std::vector<double> norm(ep->code.size(), 0.0);
+    MasterVotes votes;
+    std::vector<bool> beyond(ep->code.size(), false);
+    double worst_norm = 0.0;
     int worst = -1;
     for (size_t k = 0; k < ep->code.size(); ++k) {
-      const Residual& r = ep->res[ep->code[k].res_index];
-      double rr = 0.0;
-      if (r.id == nullptr || !problem->EvaluateResidualBlock(r.id, false, nullptr, &rr, nullptr)) continue;
-      norm[k] = std::abs(rr);
-      ++pairs_per_master[ep->code[k].master_obs];
-      if (norm[k] > o.max_code_residual_sigma) ++bad_per_master[ep->code[k].master_obs];
-      if (norm[k] > o.max_code_residual_sigma && (worst < 0 || norm[k] > norm[worst])) worst = static_cast<int>(k);
+      const std::optional<double> rr = RawResidual(problem, ep->res[ep->code[k].res_index]);
+      if (!rr) continue;
+      beyond[k] = std::abs(*rr) > o.max_code_residual_sigma;
+      votes.Add(ep->code[k].master_obs, beyond[k]);
+      if (beyond[k] && std::abs(*rr) > worst_norm) worst = static_cast<int>(k), worst_norm = std::abs(*rr);
     }
     if (worst >= 0) {
       const CodePair& c = ep->code[worst];
-      const bool master_bad = 2 * bad_per_master[c.master_obs] > pairs_per_master[c.master_obs];
+      const bool master_bad = votes.MasterBad(c.master_obs);
       const int obs = master_bad ? c.master_obs : c.sat_obs;
       code_bad_obs.insert(obs);
       for (size_t k = 0; k < ep->code.size(); ++k) {
-        const bool leaves = master_bad ? ep->code[k].master_obs == obs && norm[k] > o.max_code_residual_sigma
-                                       : static_cast<int>(k) == worst;
+        const bool leaves = master_bad ? ep->code[k].master_obs == obs && beyond[k] : static_cast<int>(k) == worst;
         if (leaves) ep->res[ep->code[k].res_index].dropped = true;
       }
       ++st->code_outliers;
-      const int sat = ep->sd.obs[obs].sat.Index();
-      const GpsTime until = ep->t.PlusSeconds(o.code_suspect_s);
-      code_suspect_until[sat] = until;
-      suspect_until[sat] = std::max(suspect_until[sat], until);
+      code_suspect_until[ep->sd.obs[obs].sat.Index()] = ep->t.PlusSeconds(o.code_suspect_s);
     }
   }
   // Post-fit DD carrier residuals: a pair above the threshold is an outlier (an undetected
   // NLOS or slip); its satellite (or the master, when most of its pairs are bad) loses its
   // carrier for carrier_suspect_s, and the pair is left out of the fix.
   {
-    std::map<int, int> bad_per_master, pairs_per_master;
+    MasterVotes votes;
     for (auto& a : ep->ambs) {
-      const Residual& r = ep->res[a->res_index];
-      double rr = 0.0;
-      if (r.id == nullptr || !problem->EvaluateResidualBlock(r.id, false, nullptr, &rr, nullptr)) continue;
-      a->outlier = std::abs(rr * a->m.sigma_m) > o.max_phase_residual_m;
-      ++pairs_per_master[a->master_obs];
-      if (a->outlier) ++bad_per_master[a->master_obs];
+      const std::optional<double> rr = RawResidual(problem, ep->res[a->res_index]);
+      if (!rr) continue;
+      a->outlier = std::abs(*rr * a->m.sigma_m) > o.max_phase_residual_m;
+      votes.Add(a->master_obs, a->outlier);
     }
     for (auto& a : ep->ambs) {
       if (!a->outlier) continue;
       ++st->phase_outliers;
-      const bool master_bad = 2 * bad_per_master[a->master_obs] > pairs_per_master[a->master_obs];
-      const SatId bad = ep->sd.obs[master_bad ? a->master_obs : a->sat_obs].sat;
-      auto& until = suspect_until[bad.Index()];
-      until = std::max(until, ep->t.PlusSeconds(o.carrier_suspect_s));
+      const SatId bad = ep->sd.obs[votes.MasterBad(a->master_obs) ? a->master_obs : a->sat_obs].sat;
+      suspect_until[bad.Index()] = ep->t.PlusSeconds(o.carrier_suspect_s);
     }
     for (auto& a : ep->ambs) {
       if (code_bad_obs.count(a->sat_obs) != 0 || code_bad_obs.count(a->master_obs) != 0) a->outlier = true;
