@@ -37,6 +37,7 @@ canyon_library(canyon_estimator
     rtk/rtk_filter.cc
     rtk/rtk_run.cc
     tdla/tdla_options.cc
+    tdla/cold_fix_gate.cc
     tdla/gnss_weights.cc
     tdla/dd_code_factor.cc
     tdla/dd_carrier_factor.cc

@@ -51,6 +51,9 @@ struct EstimateArgs {
   double code_outlier_sigma = 0.0;  // 3dla*: --code-outlier-sigma
   std::string map_offset = "on";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
+  int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
+  double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
+  std::string vs_map = "lio";          // 3dla*: --vs-map
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -172,7 +175,8 @@ int RunEstimate(EstimateArgs a) {
     return RunTdlaEstimate({a.method, a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
                             a.elevation_mask_deg, a.init_pose, a.lio_window,
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
-                            a.doppler_ratio, a.map_offset, a.code_outlier_sigma});
+                            a.doppler_ratio, a.map_offset, a.code_outlier_sigma,
+                            a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -286,6 +290,20 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--vs-weight", a->vs_weight, "3dla*: multiplies the virtual-satellite balancing weight")
       ->capture_default_str();
   app->add_option("--nlos-map", a->nlos_map, "3dla-ne: corrected (pose graph) or drifted")
+      ->capture_default_str();
+  app->add_option("--cold-fix-confirm", a->cold_fix_confirm,
+                  "3dla*: a fix without held integers under it waits until LAMBDA gave the same "
+                  "integers this many frames in a row (1 = at once)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app->add_option("--cold-fix-max-adop", a->cold_fix_max_adop,
+                  "3dla*: the largest ADOP (cycles) of a fix without held integers under it")
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
+  app->add_option("--vs-map", a->vs_map,
+                  "3dla*: the virtual satellites' planes from the LIO's local map (lio, on the "
+                  "map pose), the NLOS point-cloud map (nlos) or its fixed keyframes only "
+                  "(fixed), both on the world pose when the map is corrected")
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

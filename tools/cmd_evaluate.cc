@@ -32,6 +32,7 @@ struct EvaluateArgs {
   double wrong_fix_error_m = 0.10;
   std::vector<std::string> table_runs;  // --table RUN...
   std::string rtklib_pos;               // --rtklib FILE.pos: an RTKLIB column in the table
+  bool epochs = false;                  // --epochs: also judged_epochs.csv
 };
 
 // The epochs CSV of a run folder that carries adop_cycles.
@@ -130,6 +131,10 @@ int RunEvaluate(const EvaluateArgs& a) {
   Status w = WriteFileAtomic(fs::path(out_dir) / "metrics.json",
                              EvaluationToJson(req, *res).dump(2) + "\n");
   if (!w) return ReportError(w.error());
+  if (a.epochs) {
+    w = WriteFileAtomic(fs::path(out_dir) / "judged_epochs.csv", JudgedEpochsCsv(res->epochs));
+    if (!w) return ReportError(w.error());
+  }
   const Metrics& m = res->metrics;
   std::printf("canyon evaluate: epochs %d, fix rate %.4f, wrong fixes %.4f, availability %.4f, "
               "3D error mean %.3f m (max %.3f m) -> %s\n",
@@ -156,6 +161,8 @@ void RegisterEvaluateCommand(CommandRegistry& r) {
                   "Run folders: print the paper's Table 1 for them (method from run.json)")
       ->expected(1, -1);
   app->add_option("--rtklib", a->rtklib_pos, "With --table: an RTKLIB .pos as one more column");
+  app->add_flag("--epochs", a->epochs,
+                "Also write judged_epochs.csv: each solution epoch's errors and integer verdict");
 }
 
 }  // namespace canyon::cli

@@ -200,6 +200,11 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
   req.window.map_offset = in.map_offset == "on";
   req.window.max_code_residual_sigma = in.code_outlier_sigma;
+  req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
+  req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
+  req.window.vs.map = in.vs_map == "nlos"    ? tdla::VsMap::kNlos
+                      : in.vs_map == "fixed" ? tdla::VsMap::kFixed
+                                             : tdla::VsMap::kLio;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -215,6 +220,13 @@ int RunTdla(const TdlaEstimateInputs& in) {
 int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   if (in.nlos_map != "corrected" && in.nlos_map != "drifted") {
     return ReportError(BadInput("--nlos-map must be 'corrected' or 'drifted'"));
+  }
+  if (in.cold_fix_confirm < 1) return ReportError(BadInput("--cold-fix-confirm must be >= 1"));
+  if (!std::isfinite(in.cold_fix_max_adop) || in.cold_fix_max_adop <= 0) {
+    return ReportError(BadInput("--cold-fix-max-adop must be > 0 (cycles)"));
+  }
+  if (in.vs_map != "nlos" && in.vs_map != "fixed" && in.vs_map != "lio") {
+    return ReportError(BadInput("--vs-map must be 'nlos', 'fixed' or 'lio'"));
   }
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));
   if (in.map_offset != "on" && in.map_offset != "off") {

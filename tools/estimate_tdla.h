@@ -36,6 +36,9 @@ struct TdlaEstimateInputs {
   double doppler_ratio = 1.0;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
   std::string map_offset = "on";  // --map-offset on | off (3dla methods)
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
+  int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
+  double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)
+  std::string vs_map = "lio";  // --vs-map lio | fixed | nlos: where the VS planes come from
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

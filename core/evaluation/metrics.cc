@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace canyon {
 
@@ -71,6 +72,20 @@ Metrics ComputeMetrics(const std::vector<EpochJudgement>& epochs, int rover_epoc
   m.err3d = ComputeErrorStats(e3);
   m.err3d_fixed = ComputeErrorStats(e3f);
   return m;
+}
+
+std::string JudgedEpochsCsv(const std::vector<EpochJudgement>& epochs) {
+  std::string out =
+      "week,tow,quality,has_truth,err2d_m,err3d_m,integer_checks,integer_errors,wrong_fix\n";
+  char buf[160];
+  for (const EpochJudgement& e : epochs) {
+    std::snprintf(buf, sizeof(buf), "%d,%.3f,%d,%d,%.4f,%.4f,%d,%d,%d\n", e.time.week(),
+                  e.time.tow_s(), e.quality, e.has_truth ? 1 : 0, e.has_truth ? e.err2d_m : 0.0,
+                  e.has_truth ? e.err3d_m : 0.0, e.integer_checks, e.integer_errors,
+                  e.wrong_fix ? 1 : 0);
+    out += buf;
+  }
+  return out;
 }
 
 nlohmann::json MetricsToJson(const Metrics& m) {

@@ -73,4 +73,8 @@ Metrics ComputeMetrics(const std::vector<EpochJudgement>& epochs, int rover_epoc
 
 nlohmann::json MetricsToJson(const Metrics& m);
 
+// judged_epochs.csv (`canyon evaluate --epochs`): one row per solution epoch,
+// week,tow,quality,has_truth,err2d_m,err3d_m,integer_checks,integer_errors,wrong_fix.
+std::string JudgedEpochsCsv(const std::vector<EpochJudgement>& epochs);
+
 }  // namespace canyon

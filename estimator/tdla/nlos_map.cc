@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <Eigen/Eigenvalues>
 #include <nanoflann.hpp>
 
 namespace canyon::tdla {
@@ -157,6 +158,36 @@ LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::
     }
   }
   return above_open_column ? LosClass::kBlockedAboveMap : LosClass::kClear;
+}
+
+bool NlosMap::NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_distance_m,
+                           double max_deviation_m, Eigen::Vector3d* p_a_enu_m,
+                           Eigen::Vector3d* n_enu) {
+  if (dirty_) Rebuild();
+  if (!tree_->index || k < 3) return false;
+  std::vector<uint32_t> idx(static_cast<size_t>(k));
+  std::vector<double> d2(static_cast<size_t>(k));
+  const size_t found = tree_->index->knnSearch(q_enu_m.data(), idx.size(), idx.data(), d2.data());
+  if (found < idx.size() || d2.back() > max_distance_m * max_distance_m) return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (uint32_t i : idx) mean += tree_->cloud.pts[i];
+  mean /= static_cast<double>(k);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (uint32_t i : idx) {
+    const Eigen::Vector3d d = tree_->cloud.pts[i] - mean;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  if (eig.info() != Eigen::Success) return false;
+  const Eigen::Vector3d n = eig.eigenvectors().col(0);  // eigenvalues ascending
+  // Collinear points (less than 1 cm rms across the line) span no plane.
+  if (!(eig.eigenvalues()(1) > 1e-4 * k)) return false;
+  for (uint32_t i : idx) {
+    if (std::abs((tree_->cloud.pts[i] - mean).dot(n)) > max_deviation_m) return false;
+  }
+  *p_a_enu_m = mean;
+  *n_enu = n.normalized();
+  return true;
 }
 
 Eigen::Vector3d NlosMap::LosFromAzEl(double azimuth_rad, double elevation_rad) {

@@ -61,6 +61,11 @@ class NlosMap {
   bool IsBlocked(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu) {
     return Classify(p_antenna_enu_m, los_enu) != LosClass::kClear;
   }
+  // The map plane near q (ENU): the k nearest map points, all within max_distance_m of q and
+  // within max_deviation_m of their least-squares plane; p_a = their centroid, n = the unit
+  // normal (the smallest principal axis). False when the map has no such plane there.
+  bool NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_distance_m,
+                    double max_deviation_m, Eigen::Vector3d* p_a_enu_m, Eigen::Vector3d* n_enu);
   // ENU unit vector of azimuth (clockwise from north) and elevation.
   static Eigen::Vector3d LosFromAzEl(double azimuth_rad, double elevation_rad);
 

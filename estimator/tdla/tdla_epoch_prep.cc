@@ -256,7 +256,6 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       l.blocks = {&a->value, &last->second.amb->value};
       ep->res.push_back(std::move(l));
     }
-    ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);
     RtkSatRecord& rs = ep->sats[rec[s.sat]];
     rs.master[s.frequency] = w.sat;
     rs.signal[s.frequency] = e.carrier_code[p.sat];

@@ -151,25 +151,24 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   if (!fix) return;
   out.ratio = fix->ratio;
   out.adop_cycles = fix->adop_cycles;
-  // ADOP without the virtual satellites.
-  {
-    std::vector<ceres::ResidualBlockId> all, non_vs;
+  // ADOP without the virtual satellites: H is a sum over residual blocks, so the VS rows'
+  // share is taken out (one Jacobian of the VS rows instead of a second one of the window).
+  if (!vs_ids.empty()) {
+    std::vector<ceres::ResidualBlockId> all, vs_rows;  // in the problem's order (determinism)
     problem->GetResidualBlocks(&all);
     for (auto id : all) {
-      if (vs_ids.count(id) == 0) non_vs.push_back(id);
+      if (vs_ids.count(id) != 0) vs_rows.push_back(id);
     }
-    if (non_vs.size() < all.size()) {
-      Result<WindowInformation> w2 = ComputeInformation(problem, blocks, non_vs);
-      if (w2) {
-        Result<Eigen::MatrixXd> Q = AmbiguityCovariance(w2->H, amb_cols);
-        if (Q) {
-          Result<double> ad = AdopOf(*Q);
-          if (ad) out.adop_no_vs_cycles = *ad;
-        }
+    Result<WindowInformation> w_vs = ComputeInformation(problem, blocks, vs_rows);
+    if (w_vs) {
+      Result<Eigen::MatrixXd> Q = AmbiguityCovariance(H - w_vs->H, amb_cols);
+      if (Q) {
+        Result<double> ad = AdopOf(*Q);
+        if (ad) out.adop_no_vs_cycles = *ad;
       }
-    } else {
-      out.adop_no_vs_cycles = out.adop_cycles;
     }
+  } else {
+    out.adop_no_vs_cycles = out.adop_cycles;
   }
   // The ratio test alone passes weak models (few ambiguities, ADOP near a cycle after an
   // outage): a fix also needs the ADOP below max_adop_cycles and the bootstrapped success rate
@@ -208,6 +207,16 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   }
   if (!(worst <= o.max_fixed_phase_residual_cycles)) {
     ++st->fixes_rejected;
+    return;
+  }
+  std::vector<FixCandidatePair> candidate;
+  for (size_t k = 0; k < fixable.size(); ++k) {
+    const Amb& am = *fixable[k];
+    candidate.push_back({am.key, fix->integers(static_cast<int>(k)),
+                         am.linked_to != nullptr && am.linked_to->held});
+  }
+  if (!cold_gate.Accept(candidate, fix->adop_cycles, ep->t)) {
+    ++st->cold_fixes_waiting;
     return;
   }
   ++st->fixes;

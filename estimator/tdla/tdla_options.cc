@@ -33,6 +33,9 @@ bool VsOptions::IsValid(std::string* why) const {
   if (points_per_keyframe < 0) return Fail(why, "vs.points_per_keyframe must be >= 0");
   if (!Positive(sigma_m)) return Fail(why, "vs.sigma_m must be > 0");
   if (!std::isfinite(vs_weight) || vs_weight < 0.0) return Fail(why, "vs_weight must be >= 0");
+  if (plane_neighbours < 3) return Fail(why, "vs.plane_neighbours must be >= 3");
+  if (!Positive(plane_max_distance_m)) return Fail(why, "vs.plane_max_distance_m must be > 0");
+  if (!Positive(plane_max_deviation_m)) return Fail(why, "vs.plane_max_deviation_m must be > 0");
   return true;
 }
 

@@ -23,11 +23,26 @@ struct TdlaWeightOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Which map the virtual satellites' planes come from (docs/tdla.md, "Virtual satellites").
+enum class VsMap {
+  kNlos,   // the sliding-window point-cloud map of nlos_map.h (the drift-free PCM when
+           // corrected): the VS see the world antenna pose (map pose + offset), as in the paper
+  kFixed,  // the same map built only from the keyframes whose GNSS solution was fixed
+  kLio,    // the LIO's own local map (its scan-to-map matches): the VS see the map pose only
+};
+
 struct VsOptions {
   int points_per_keyframe = 200;  // the paper: 200 randomly selected virtual satellites
   double sigma_m = 0.05;          // point-to-plane sigma before balancing (m)
   double vs_weight = 1.0;         // --vs-weight: multiplies the balancing weight (Fig. 11: 0..2.5)
   uint64_t seed = 23;             // the random selection's stream
+  VsMap map = VsMap::kLio;        // --vs-map lio | fixed | nlos (docs/tdla.md: why lio)
+  // Plane of a VS on the NLOS map: the `plane_neighbours` nearest map points, all within
+  // `plane_max_distance_m` of the feature and within `plane_max_deviation_m` of their fitted
+  // plane (LOAM-style planarity check), else the feature gives no VS.
+  int plane_neighbours = 5;
+  double plane_max_distance_m = 1.0;
+  double plane_max_deviation_m = 0.1;
   bool IsValid(std::string* why) const;
 };
 

@@ -213,11 +213,14 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"map_offset", wopt.map_offset},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
+                  {"vs_map", wopt.vs.map == VsMap::kNlos ? "nlos" : wopt.vs.map == VsMap::kFixed ? "fixed" : "lio"},
                   {"lio_window_keyframes", lopt.window_keyframes},
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},
                   {"min_fix_ambiguities", wopt.min_fix_ambiguities},
-                  {"max_code_residual_sigma", wopt.max_code_residual_sigma}};
+                  {"max_code_residual_sigma", wopt.max_code_residual_sigma},
+                  {"cold_fix_confirm_epochs", wopt.cold_fix_confirm_epochs},
+                  {"cold_fix_max_adop_cycles", wopt.cold_fix_max_adop_cycles}};
   j["frames"] = outs.size();
   j["keyframes"] = ls.keyframes;
   j["fixed"] = summary.fixed;
@@ -231,6 +234,8 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"lli_slips", ts.lli_slips}, {"code_gated", ts.code_gated},
                {"phase_outliers", ts.phase_outliers},
                {"code_outliers", ts.code_outliers},
+               {"vs_candidates", ts.vs_candidates}, {"vs_factors", ts.vs_factors},
+               {"cold_fixes_waiting", ts.cold_fixes_waiting},
                {"graph_optimisations", ts.graph_optimisations}};
   j["warnings"] = {{"unreadable_sweeps", unreadable}, {"empty_sweeps", ls.skipped_empty_sweeps},
                    {"nan_points_dropped", ls.nan_points_dropped},

@@ -34,6 +34,8 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(min_success_rate >= 0 && min_success_rate < 1)) return fail("min_success_rate in [0, 1)");
   if (!(max_adop_cycles > 0)) return fail("max_adop_cycles must be > 0");
   if (!(min_lock_s >= 0)) return fail("min_lock_s must be >= 0");
+  if (cold_fix_confirm_epochs < 1) return fail("cold_fix_confirm_epochs must be >= 1");
+  if (!(cold_fix_max_adop_cycles > 0)) return fail("cold_fix_max_adop_cycles must be > 0");
   return true;
 }
 
@@ -97,25 +99,57 @@ void TdlaWindow::OnLidarMatches(const lio::WindowFrame& current,
   const auto t0 = Clock::now();
   m.cur->vs.clear();
   if (m.o.vs.vs_weight <= 0 || obs.empty()) return;
+  const bool on_map = m.o.vs.map != VsMap::kLio;
+  NlosMap& vs_map = m.o.vs.map == VsMap::kFixed ? m.vs_map : m.map;
+  if (on_map && vs_map.NumKeyframes() == 0) return;  // the first keyframes: no map yet
+  // On the corrected NLOS map (world frame) the VS see the world pose, map pose + offset; on
+  // the drifted one (the LIO's frame) and on the LIO's own map, the map pose.
+  const bool world = on_map && m.o.corrected_map && m.o.map_offset;
   double info = 0.0;
   for (const auto& ep : m.cur->epochs) info += ep->real_information;
   const std::vector<int> pick = SelectVirtualSatellites(
       static_cast<int>(obs.size()), m.o.vs.points_per_keyframe,
       m.o.vs.seed ^ (static_cast<uint64_t>(current.id) * 0x9E3779B97F4A7C15ULL));
-  const double w = VsBalanceWeight({info, static_cast<int>(pick.size()), m.o.vs.sigma_m, m.o.vs.vs_weight});
-  if (!(w > 0.0)) return;  // no real satellite in the frame: nothing to balance
+  std::vector<VirtualSatellite> found;
+  found.reserve(pick.size());
+  const Eigen::Map<const Eigen::Vector3d> p_map(current.pose);
+  const Eigen::Quaterniond q(current.pose[6], current.pose[3], current.pose[4], current.pose[5]);
+  const Eigen::Vector3d delta = world ? Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(m.cur->offset.data()))
+                                      : Eigen::Vector3d::Zero();
   for (int i : pick) {
     VirtualSatellite v;
     v.p_lidar_m = obs[i].p_lidar_m;
-    v.p_a_enu_m = obs[i].p_a_enu_m;
-    v.n_enu = obs[i].n_enu;
+    if (on_map) {
+      const Eigen::Vector3d p_enu =
+          q.normalized() * (m.vs_extrinsic.q_body_lidar * v.p_lidar_m + m.vs_extrinsic.t_body_lidar_m) +
+          p_map + delta;
+      if (!vs_map.NearestPlane(p_enu, m.o.vs.plane_neighbours, m.o.vs.plane_max_distance_m,
+                              m.o.vs.plane_max_deviation_m, &v.p_a_enu_m, &v.n_enu)) {
+        continue;
+      }
+    } else {
+      v.p_a_enu_m = obs[i].p_a_enu_m;
+      v.n_enu = obs[i].n_enu;
+    }
+    found.push_back(v);
+  }
+  stats_.vs_candidates += static_cast<int>(pick.size());
+  const double w = VsBalanceWeight({info, static_cast<int>(found.size()), m.o.vs.sigma_m, m.o.vs.vs_weight});
+  if (!(w > 0.0)) return;  // no real satellite in the frame: nothing to balance
+  for (const VirtualSatellite& v : found) {
     Residual r;
-    r.cost.reset(CreateVirtualSatelliteFactor(v, m.vs_extrinsic, m.o.vs.sigma_m, w));
+    if (world) {
+      r.cost.reset(CreateWorldVirtualSatelliteFactor(v, m.vs_extrinsic, m.o.vs.sigma_m, w));
+      r.blocks = {current.pose, m.cur->offset.data()};
+    } else {
+      r.cost.reset(CreateVirtualSatelliteFactor(v, m.vs_extrinsic, m.o.vs.sigma_m, w));
+      r.blocks = {current.pose};
+    }
     r.loss = &m.huber;  // moving vehicles and wrong correspondences
-    r.blocks = {current.pose};
     r.vs = true;
     m.cur->vs.push_back(std::move(r));
   }
+  stats_.vs_factors += static_cast<int>(found.size());
   stats_.vs_s += Since(t0);
 }
 
@@ -216,7 +250,9 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
     pose.q_enu_body = Eigen::Quaterniond(current.pose[6], current.pose[3], current.pose[4],
                                          current.pose[5]).normalized();
     auto t0 = Clock::now();
-    if (!points_lidar.empty() && m.o.nlos_exclusion) {
+    // The map serves the NLOS exclusion and the virtual satellites on it (also in 3dla).
+    const bool map_needed = m.o.nlos_exclusion || (m.o.vs.map != VsMap::kLio && m.o.vs.vs_weight > 0);
+    if (!points_lidar.empty() && map_needed) {
       const Eigen::Isometry3d T = m.extrinsic.T_body_lidar();
       std::vector<Eigen::Vector3d> body;
       std::vector<double> elevation;
@@ -241,11 +277,15 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       const double top_min = m.top_beam_elevation_rad - m.o.nlos.top_ring_tolerance_deg * kDegToRad;
       std::vector<bool> top(elevation.size());
       for (size_t i = 0; i < elevation.size(); ++i) top[i] = elevation[i] >= top_min;
-      m.map_pending.push_back({current.id, pose, std::move(body), std::move(top)});
+      m.map_pending.push_back({current.id, pose, std::move(body), std::move(top),
+                               out.quality == RtkQuality::kFix});
       // The map is re-indexed when keyframes are added: in batches (a rebuild per keyframe
       // would dominate the run time); with the corrected map the held poses follow the graph.
       if (static_cast<int>(m.map_pending.size()) >= m.o.nlos_map_batch_keyframes) {
-        for (auto& k : m.map_pending) m.map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
+        for (auto& k : m.map_pending) {
+          if (k.fixed && m.o.vs.map == VsMap::kFixed) m.vs_map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
+          m.map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
+        }
         m.map_pending.clear();
         m.map_poses_dirty = m.o.corrected_map;
       }
@@ -279,6 +319,7 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       auto gp = m.graph.poses().lower_bound(m.map.FirstId());
       for (; gp != m.graph.poses().end(); ++gp) held.insert(*gp);
       m.map.UpdatePoses(held);
+      if (m.o.vs.map == VsMap::kFixed) m.vs_map.UpdatePoses(held);
       m.map_poses_dirty = false;
     }
     stats_.pose_graph_s += Since(t0);

@@ -76,6 +76,13 @@ struct TdlaWindowOptions {
   // this stay float (partial fixing).
   double fix_max_cn0_deficit_db = 5.0;
   double min_lock_s = 2.0;  // an ambiguity chain this old at least before it is fixed
+  // A cold fix (fewer than min_fix_ambiguities of its pairs on a held chain: the first fix
+  // after a float stretch; cold_fix_gate.h) needs an ADOP of at most cold_fix_max_adop_cycles
+  // (>= max_adop_cycles: no extra limit) and LAMBDA's same integers on the shared pairs at
+  // cold_fix_confirm_epochs consecutive frames (1 = at once, the default: the ADOP limit alone
+  // did better on urban_canyon_1, docs/tdla.md).
+  int cold_fix_confirm_epochs = 1;
+  double cold_fix_max_adop_cycles = 0.4;
   // Fix and hold: a validated fix's integers become priors (this sigma, cycles) on the
   // ambiguity chain; 0 = off (each fix stands alone).
   double hold_sigma_cycles = 0.02;
@@ -113,7 +120,7 @@ struct TdlaStats {
   int epochs = 0, epochs_attached = 0, epochs_without_base = 0, epochs_few_sats = 0;
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
-      code_outliers = 0;
+      code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

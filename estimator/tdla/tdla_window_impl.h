@@ -28,6 +28,7 @@
 #include "estimator/rtk/signal_plan.h"
 #include "estimator/tdla/ambiguity_factor.h"
 #include "estimator/tdla/cn0_template.h"
+#include "estimator/tdla/cold_fix_gate.h"
 #include "estimator/tdla/dd_carrier_factor.h"
 #include "estimator/tdla/dd_code_factor.h"
 #include "estimator/tdla/doppler_factor.h"
@@ -184,12 +185,15 @@ struct TdlaWindow::Impl {
     MapPose pose;
     std::vector<Eigen::Vector3d> points;
     std::vector<bool> top_ring;
+    bool fixed = false;  // its GNSS solution was fixed (VsMap::kFixed)
   };
+  NlosMap vs_map;  // VsMap::kFixed: the fixed keyframes only
   double top_beam_elevation_rad = -1e300;  // highest LiDAR beam seen so far (LiDAR frame)
   std::vector<PendingKeyframe> map_pending;
   bool map_poses_dirty = false;
   std::set<ceres::ResidualBlockId> vs_ids;
   lambda::LambdaOptions lambda_options;
+  ColdFixGate cold_gate;
 
   Impl(const TdlaWindowOptions& opt, const LocalFrame& f, const Eigen::Vector3d& l,
        const lidar::LidarExtrinsic& ex, std::vector<GnssEpochInput> ep, const EphemerisStore* e,
@@ -200,7 +204,10 @@ struct TdlaWindow::Impl {
         cn0_template(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples,
                      opt.nlos.cn0_template_non_decreasing),
         cn0_provisional(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples,
-                        opt.nlos.cn0_template_non_decreasing) {
+                        opt.nlos.cn0_template_non_decreasing),
+        vs_map(opt.nlos),
+        cold_gate(ColdFixOptions{opt.min_fix_ambiguities, opt.cold_fix_confirm_epochs,
+                                 opt.cold_fix_max_adop_cycles}) {
     vs_extrinsic.q_body_lidar = Eigen::Quaterniond(ex.R_lidar_to_body).normalized();
     vs_extrinsic.t_body_lidar_m = ex.p_lidar_in_body_m;
     rtk.elevation_mask_deg = o.elevation_mask_deg;

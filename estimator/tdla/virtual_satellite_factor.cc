@@ -21,6 +21,15 @@ struct VsCost {
     r[0] = T(scale_) * (pw - p_a_.cast<T>()).dot(n_.cast<T>());
     return true;
   }
+  // The world variant: the point moved by the frame's map offset.
+  template <typename T>
+  bool operator()(const T* pose, const T* offset, T* r) const {
+    T map_r;
+    (*this)(pose, &map_r);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> delta(offset);
+    r[0] = map_r + T(scale_) * delta.dot(n_.cast<T>());
+    return true;
+  }
   Eigen::Vector3d p_body_, p_a_, n_;
   double scale_;
 };
@@ -43,11 +52,22 @@ ceres::CostFunction* CreateVirtualSatelliteFactor(const VirtualSatellite& vs,
   return new ceres::AutoDiffCostFunction<VsCost, 1, 7>(new VsCost(vs, extrinsic, sigma_m, weight));
 }
 
+ceres::CostFunction* CreateWorldVirtualSatelliteFactor(const VirtualSatellite& vs,
+                                                       const LidarToBody& extrinsic,
+                                                       double sigma_m, double weight) {
+  return new ceres::AutoDiffCostFunction<VsCost, 1, 7, 3>(new VsCost(vs, extrinsic, sigma_m, weight));
+}
+
 double VirtualSatelliteResidual(const VirtualSatellite& vs, const LidarToBody& extrinsic,
-                                double sigma_m, double weight, const double* pose) {
+                                double sigma_m, double weight, const double* pose,
+                                const double* offset) {
   VsCost c(vs, extrinsic, sigma_m, weight);
   double r = 0.0;
-  c(pose, &r);
+  if (offset == nullptr) {
+    c(pose, &r);
+  } else {
+    c(pose, offset, &r);
+  }
   return r;
 }
 

@@ -4,8 +4,8 @@
 // a point p_a on it, from three map points a, b, c: n = (a - b) x (a - c) / |...|, the intended
 // form of the garbled eq. 21), gives
 //   r = sqrt(w) (p_k^EN - p_a) . n / sigma_L,   p_k^EN = R_enu_body (R_bl p^l + t_bl) + p_b,k
-// (eq. 22), one pose[7] block. w is the balancing weight of vs_balance.h. Autodiff; Ceres
-// stays in virtual_satellite_factor.cc.
+// (eq. 22), one pose[7] block (or pose and map offset, below). w is the balancing weight of
+// vs_balance.h. Autodiff; Ceres stays in virtual_satellite_factor.cc.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,7 +37,16 @@ ceres::CostFunction* CreateVirtualSatelliteFactor(const VirtualSatellite& vs,
                                                   const LidarToBody& extrinsic, double sigma_m,
                                                   double weight);
 
+// offset == nullptr: the residual of CreateVirtualSatelliteFactor; else of the world variant.
 double VirtualSatelliteResidual(const VirtualSatellite& vs, const LidarToBody& extrinsic,
-                                double sigma_m, double weight, const double* pose);
+                                double sigma_m, double weight, const double* pose,
+                                const double* offset = nullptr);
+
+// The same on the world pose, for planes of a world-frame map (the drift-free NLOS map):
+//   p_k^EN = R_enu_body (R_bl p^l + t_bl) + p_b,k + delta_k,
+// delta_k the frame's map offset (map_offset_factor.h). Blocks pose[7], delta[3].
+ceres::CostFunction* CreateWorldVirtualSatelliteFactor(const VirtualSatellite& vs,
+                                                       const LidarToBody& extrinsic,
+                                                       double sigma_m, double weight);
 
 }  // namespace canyon::tdla

@@ -74,6 +74,13 @@ TEST(EstimateCli, BadInputExitsTwo) {
   r = RunCanyon("estimate /nonexistent -m 3dla-ne --code-outlier-sigma=-1" + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--code-outlier-sigma"), std::string::npos) << r.output;
+  r = RunCanyon("estimate /nonexistent -m 3dla-ne --cold-fix-max-adop=0" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--cold-fix-max-adop"), std::string::npos) << r.output;
+  r = RunCanyon("estimate /nonexistent -m 3dla-ne --vs-map=sky" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--vs-map"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));  // nothing half-written
   // A rover file without a RINEX header.
   std::ofstream(dir / "garbage.obs") << "this is not a RINEX file\n";
   std::ofstream(dir / "empty.nav");

@@ -157,8 +157,19 @@ TEST(Metrics, WrongIntegersFromSatellitesCsv) {
   WriteText(out / "solution.pos", FormatPosFile(PosHeaderInfo{}, recs));
   WriteText(out / "satellites.csv", sats);
   // The CLI end to end: canyon evaluate OUT --truth DATASET.
-  const auto r = test::RunCanyon("evaluate '" + out.string() + "' --truth '" + ds.string() + "'");
+  const auto r = test::RunCanyon("evaluate '" + out.string() + "' --truth '" + ds.string() +
+                                 "' --epochs");
   ASSERT_EQ(r.status, 0) << r.output;
+  // Per epoch: epoch 2 (tow 102) has the wrong integer, every epoch is 1 cm off.
+  std::ifstream je(out / "judged_epochs.csv");
+  std::string line;
+  std::getline(je, line);
+  EXPECT_EQ(line, "week,tow,quality,has_truth,err2d_m,err3d_m,integer_checks,integer_errors,wrong_fix");
+  std::vector<std::string> lines;
+  while (std::getline(je, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[1], "2100,101.000,1,1,0.0100,0.0100,1,0,0");
+  EXPECT_EQ(lines[2], "2100,102.000,1,1,0.0100,0.0100,1,1,1");
   std::ifstream in(out / "metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["epochs"], 4);

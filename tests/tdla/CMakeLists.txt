@@ -8,6 +8,7 @@ canyon_test(tdla_test
     nlos_map_test.cc
     cn0_template_test.cc
     pose_graph_test.cc
+    cold_fix_gate_test.cc
   DEPS canyon_estimator canyon_core Ceres::ceres
 )
 canyon_test(tdla_evaluate_test

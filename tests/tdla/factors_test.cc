@@ -1,5 +1,6 @@
 // 3DLA factors: residuals against closed forms (bracketed DD geometry, corrected interpolation
 // weights, lever arm, RINEX Doppler sign), Jacobians against central differences.
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -281,6 +282,32 @@ TEST(VirtualSatelliteFactor, PointToPlaneClosedFormAndJacobian) {
   std::unique_ptr<ceres::CostFunction> c(CreateVirtualSatelliteFactor(vs, x, sigma, w));
   const double err = test::MaxJacobianError(
       *c, {p.data()}, [&] { return VirtualSatelliteResidual(vs, x, sigma, w, p.data()); }, 1e-5);
+  EXPECT_LT(err, 1e-5);
+}
+
+TEST(VirtualSatelliteFactor, WorldVariantSeesThePoseMovedByTheOffset) {
+  // Plane z = 0 (the ground); the feature 1.5 m below the LiDAR of a body at the origin.
+  VirtualSatellite vs;
+  vs.n_enu = Eigen::Vector3d::UnitZ();
+  vs.p_a_enu_m = Eigen::Vector3d(3, -2, 0);
+  LidarToBody x;
+  x.t_body_lidar_m = Eigen::Vector3d(0.2, 0, 1.5);
+  vs.p_lidar_m = Eigen::Vector3d(5, 1, -1.5);  // ENU image (5.2, 1, 0): on the plane
+  const auto pose = Pose(Eigen::Vector3d(0, 0, 0), 0.0);
+  const double w = 2.0, sigma = 0.05;
+  EXPECT_NEAR(VirtualSatelliteResidual(vs, x, sigma, w, pose.data()), 0.0, 1e-12);
+  // An offset along the normal moves the point off the plane by its length; one in the plane
+  // does nothing. The map-pose factor ignores the offset.
+  std::array<double, 3> delta{0.7, -0.4, 0.12};
+  EXPECT_NEAR(VirtualSatelliteResidual(vs, x, sigma, w, pose.data(), delta.data()),
+              std::sqrt(w) * 0.12 / sigma, 1e-9);
+  std::unique_ptr<ceres::CostFunction> c(CreateWorldVirtualSatelliteFactor(vs, x, sigma, w));
+  ASSERT_EQ(c->parameter_block_sizes().size(), 2u);
+  EXPECT_EQ(c->parameter_block_sizes()[1], 3);
+  auto p = Pose(Eigen::Vector3d(0.3, -0.2, 0.1), 0.2, 0.05);  // rotation Jacobian not trivial
+  const double err = test::MaxJacobianError(
+      *c, {p.data(), delta.data()},
+      [&] { return VirtualSatelliteResidual(vs, x, sigma, w, p.data(), delta.data()); }, 1e-5);
   EXPECT_LT(err, 1e-5);
 }
 

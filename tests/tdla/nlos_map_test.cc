@@ -119,5 +119,54 @@ TEST(NlosMap, SparsePointsAndEmptyMapDoNotBlock) {
   EXPECT_FALSE(sparse.IsBlocked(Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d::UnitX()));
 }
 
+TEST(NlosMap, NearestPlaneOfAWallFollowsTheCorrectedPose) {
+  NlosMapOptions o;
+  o.voxel_size_m = 0.0;
+  NlosMap map(o);
+  map.AddKeyframe(0, MapPose{}, Wall());
+  Eigen::Vector3d p_a, n;
+  // 0.3 m in front of the wall: the plane x = 10, the centroid of the 5 neighbours on it.
+  ASSERT_TRUE(map.NearestPlane(Eigen::Vector3d(9.7, 3.05, 4.0), 5, 1.0, 0.1, &p_a, &n));
+  EXPECT_NEAR(std::abs(n.x()), 1.0, 1e-9);
+  EXPECT_NEAR(p_a.x(), 10.0, 1e-9);
+  EXPECT_NEAR(p_a.y(), 3.05, 0.2);
+  EXPECT_NEAR(p_a.z(), 4.0, 0.2);
+  // 2 m away: no neighbours within 1 m.
+  EXPECT_FALSE(map.NearestPlane(Eigen::Vector3d(8.0, 3.0, 4.0), 5, 1.0, 0.1, &p_a, &n));
+  // The keyframe's pose corrected 0.5 m east: the plane moves with it.
+  MapPose moved;
+  moved.p_enu_m = Eigen::Vector3d(0.5, 0, 0);
+  map.UpdatePoses({{0, moved}});
+  ASSERT_TRUE(map.NearestPlane(Eigen::Vector3d(9.9, 3.05, 4.0), 5, 1.0, 0.1, &p_a, &n));
+  EXPECT_NEAR(p_a.x(), 10.5, 1e-9);
+}
+
+TEST(NlosMap, NearestPlaneRejectsCornersLinesAndEmptyMaps) {
+  Eigen::Vector3d p_a, n;
+  NlosMap empty(NlosMapOptions{});
+  EXPECT_FALSE(empty.NearestPlane(Eigen::Vector3d::Zero(), 5, 1.0, 0.1, &p_a, &n));
+  NlosMapOptions o;
+  o.voxel_size_m = 0.0;
+  // Points on a line (a pole): no plane.
+  std::vector<Eigen::Vector3d> pole;
+  for (double z = 0; z <= 5; z += 0.1) pole.emplace_back(2, 2, z);
+  NlosMap line(o);
+  line.AddKeyframe(0, MapPose{}, pole);
+  EXPECT_FALSE(line.NearestPlane(Eigen::Vector3d(2.05, 2, 1.0), 5, 1.0, 0.1, &p_a, &n));
+  // The edge of a box: neighbours on two perpendicular faces are not one plane (deviation up
+  // to ~0.2 m), but accepted with a 0.5 m tolerance.
+  std::vector<Eigen::Vector3d> edge;
+  for (double t = 0; t <= 0.6; t += 0.2) {
+    for (double z = 0; z <= 2; z += 0.2) {
+      edge.emplace_back(t, 0, z);
+      if (t > 0) edge.emplace_back(0, t, z);
+    }
+  }
+  NlosMap corner(o);
+  corner.AddKeyframe(0, MapPose{}, edge);
+  EXPECT_FALSE(corner.NearestPlane(Eigen::Vector3d(0.1, 0.1, 1.0), 12, 1.0, 0.05, &p_a, &n));
+  EXPECT_TRUE(corner.NearestPlane(Eigen::Vector3d(0.1, 0.1, 1.0), 12, 1.0, 0.5, &p_a, &n));
+}
+
 }  // namespace
 }  // namespace canyon::tdla
