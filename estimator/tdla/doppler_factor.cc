@@ -1,6 +1,7 @@
 #include "estimator/tdla/doppler_factor.h"
 
-#include <ceres/autodiff_cost_function.h>
+#include <ceres/cost_function.h>
+#include <ceres/jet.h>
 
 namespace canyon::tdla {
 namespace {
@@ -28,35 +29,84 @@ T Residual(const DopplerMeasurement& m, const T* pose_k, const T* pose_k1, const
   return (T(-m.wavelength_m * m.doppler_hz) - rdot) / T(m.sigma_mps);
 }
 
-struct DopplerTwoStates {
-  explicit DopplerTwoStates(const DopplerMeasurement& m) : m_(m) {}
-  template <typename T>
-  bool operator()(const T* pk, const T* pk1, const T* sbk, const T* sbk1, const T* drift,
-                  T* r) const {
-    r[0] = Residual(m_, pk, pk1, sbk, sbk1, drift);
-    return true;
-  }
-  DopplerMeasurement m_;
-};
+// d r / d v_r^EN at the poses (r is linear in the velocities and the drift): the Sagnac rate
+// and e^T v parts, rotated to ENU.
+Eigen::Vector3d VelocityGradient(const DopplerMeasurement& m, const double* pose_k,
+                                 const double* pose_k1) {
+  const Eigen::Vector3d p = EnuToEcef(AntennaEnu(pose_k, pose_k1, m.link), m.link);
+  const Eigen::Vector3d ps = m.sat_ecef_m;
+  const Eigen::Vector3d e = (ps - p).normalized();
+  const Eigen::Vector3d drdot_dv = -e + (kOmegaE / kC) * Eigen::Vector3d(-ps.y(), ps.x(), 0.0);
+  return -(m.link.R_enu_to_ecef.transpose() * drdot_dv) / m.sigma_mps;
+}
 
-struct DopplerOneState {
-  explicit DopplerOneState(const DopplerMeasurement& m) : m_(m) {}
-  template <typename T>
-  bool operator()(const T* pose, const T* sb, const T* drift, T* r) const {
-    r[0] = Residual(m_, pose, pose, sb, sb, drift);
+// Autodiff on the poses only (Jet of 14 or 7: the position enters through e and the Sagnac
+// term, the rotation through the lever arm); the velocity and drift columns in closed form.
+// A Jet over all 33 parameters was the most expensive factor of the window (session 8).
+class DopplerCost : public ceres::CostFunction {
+ public:
+  DopplerCost(const DopplerMeasurement& m, bool single_state) : m_(m), single_(single_state) {
+    set_num_residuals(1);
+    if (single_) {
+      *mutable_parameter_block_sizes() = {7, 9, 1};
+    } else {
+      *mutable_parameter_block_sizes() = {7, 7, 9, 9, 1};
+    }
+  }
+  bool Evaluate(double const* const* x, double* r, double** J) const override {
+    const double* pk = x[0];
+    const double* pk1 = single_ ? x[0] : x[1];
+    const double* sbk = single_ ? x[1] : x[2];
+    const double* sbk1 = single_ ? x[1] : x[3];
+    const double* drift = single_ ? x[2] : x[4];
+    if (J == nullptr) {
+      r[0] = Residual(m_, pk, pk1, sbk, sbk1, drift);
+      return true;
+    }
+    using Jet = ceres::Jet<double, 14>;
+    Jet a[7], b[7], va[3], vb[3], d(drift[0]);
+    for (int i = 0; i < 7; ++i) {
+      a[i] = Jet(pk[i], i);
+      b[i] = single_ ? a[i] : Jet(pk1[i], 7 + i);
+    }
+    for (int i = 0; i < 3; ++i) {
+      va[i] = Jet(sbk[i]);
+      vb[i] = Jet(sbk1[i]);
+    }
+    const Jet rj = Residual(m_, a, b, va, vb, &d);
+    r[0] = rj.a;
+    const Eigen::Vector3d g = VelocityGradient(m_, pk, pk1);
+    const double alpha = single_ ? 0.0 : m_.link.alpha;
+    auto velocity_block = [&](double* j, double weight) {
+      if (j == nullptr) return;
+      for (int i = 0; i < 9; ++i) j[i] = i < 3 ? weight * g(i) : 0.0;
+    };
+    if (J[0] != nullptr) {
+      for (int i = 0; i < 7; ++i) J[0][i] = rj.v[i];
+    }
+    if (single_) {
+      velocity_block(J[1], 1.0);
+      if (J[2] != nullptr) J[2][0] = -1.0 / m_.sigma_mps;
+      return true;
+    }
+    if (J[1] != nullptr) {
+      for (int i = 0; i < 7; ++i) J[1][i] = rj.v[7 + i];
+    }
+    velocity_block(J[2], 1.0 - alpha);
+    velocity_block(J[3], alpha);
+    if (J[4] != nullptr) J[4][0] = -1.0 / m_.sigma_mps;
     return true;
   }
+
+ private:
   DopplerMeasurement m_;
+  bool single_;
 };
 
 }  // namespace
 
 ceres::CostFunction* CreateDopplerFactor(const DopplerMeasurement& m, bool single_state) {
-  if (single_state) {
-    return new ceres::AutoDiffCostFunction<DopplerOneState, 1, 7, 9, 1>(new DopplerOneState(m));
-  }
-  return new ceres::AutoDiffCostFunction<DopplerTwoStates, 1, 7, 7, 9, 9, 1>(
-      new DopplerTwoStates(m));
+  return new DopplerCost(m, single_state);
 }
 
 double DopplerResidual(const DopplerMeasurement& m, const double* pose_k, const double* pose_k1,

@@ -175,6 +175,17 @@ TEST(DopplerFactor, JacobiansMatchNumeric) {
       *c, {a.data(), b.data(), sa.data(), sb.data(), &drift},
       [&] { return DopplerResidual(m, a.data(), b.data(), sa.data(), sb.data(), drift); }, 1e-4);
   EXPECT_LT(err, 1e-5);
+  // The one-state form (pose, speed_bias, drift): the residual at k = k+1.
+  std::unique_ptr<ceres::CostFunction> one(CreateDopplerFactor(m, true));
+  ASSERT_EQ(one->parameter_block_sizes().size(), 3u);
+  const double* blocks[3] = {a.data(), sa.data(), &drift};
+  double r = 0.0;
+  ASSERT_TRUE(one->Evaluate(blocks, &r, nullptr));
+  EXPECT_NEAR(r, DopplerResidual(m, a.data(), a.data(), sa.data(), sa.data(), drift), 1e-12);
+  const double err1 = test::MaxJacobianError(
+      *one, {a.data(), sa.data(), &drift},
+      [&] { return DopplerResidual(m, a.data(), a.data(), sa.data(), sa.data(), drift); }, 1e-4);
+  EXPECT_LT(err1, 1e-5);
 }
 
 TEST(MapOffset, GnssFactorsSeeTheMapPoseMovedByTheOffset) {
