@@ -304,6 +304,7 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla*: the virtual satellites' planes from the LIO's local map (lio, on the "
                   "map pose), the NLOS point-cloud map (nlos) or its fixed keyframes only "
                   "(fixed), both on the world pose when the map is corrected")
+      ->check(CLI::IsMember({"lio", "fixed", "nlos"}))
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

@@ -43,9 +43,6 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   ep->link.alpha = alpha_at(ep->t);
   p_enu = AntennaWorldEnu<double>(kf.pose, c.pose, ep->offset, ep->link);
   const Eigen::Vector3d p_ecef = frame.EnuToEcef(p_enu);
-  // The NLOS map's frame: the world (graph poses) when corrected, else the LIO's map.
-  const Eigen::Vector3d p_map_enu =
-      o.corrected_map ? p_enu : AntennaEnu<double>(kf.pose, c.pose, ep->link);
   UpdateRover(p_ecef, rtk, &e);
   const int n = static_cast<int>(e.obs.size());
 
@@ -94,7 +91,11 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       auto it = blocked.find(e.obs[i].sat);
       if (it == blocked.end()) {
         const double el = e.obs[i].elevation_rad;
-        const LosClass c = map.Classify(p_map_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
+        // The ray starts at the receiver's world position (map pose + offset), also on the
+        // drifted map (the LIO's frame): that misalignment, the LIO's drift, is what the
+        // paper's "uncorrected map" ablation measures (until session 8 the drifted rays started
+        // at the map pose, aligned with the map, and the ablation measured nothing).
+        const LosClass c = map.Classify(p_enu, NlosMap::LosFromAzEl(e.azimuth_rad[i], el));
         const double cn0 = Cn0Of(*in.rover, e.obs[i]);
         bool b = c == LosClass::kBlocked;
         if (c == LosClass::kClear) cn0_template.Add(el, cn0);

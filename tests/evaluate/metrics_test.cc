@@ -160,7 +160,8 @@ TEST(Metrics, WrongIntegersFromSatellitesCsv) {
   const auto r = test::RunCanyon("evaluate '" + out.string() + "' --truth '" + ds.string() +
                                  "' --epochs");
   ASSERT_EQ(r.status, 0) << r.output;
-  // Per epoch: epoch 2 (tow 102) has the wrong integer, every epoch is 1 cm off.
+  // Per epoch: epoch 2 (tow 102) has the wrong integer, every epoch is 1 cm off (ECEF x: 7.8 mm
+  // of it horizontal at this point).
   std::ifstream je(out / "judged_epochs.csv");
   std::string line;
   std::getline(je, line);
@@ -168,8 +169,8 @@ TEST(Metrics, WrongIntegersFromSatellitesCsv) {
   std::vector<std::string> lines;
   while (std::getline(je, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
-  EXPECT_EQ(lines[1], "2100,101.000,1,1,0.0100,0.0100,1,0,0");
-  EXPECT_EQ(lines[2], "2100,102.000,1,1,0.0100,0.0100,1,1,1");
+  EXPECT_EQ(lines[1], "2100,101.000,1,1,0.0078,0.0100,1,0,0");
+  EXPECT_EQ(lines[2], "2100,102.000,1,1,0.0078,0.0100,1,1,1");
   std::ifstream in(out / "metrics.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["epochs"], 4);
