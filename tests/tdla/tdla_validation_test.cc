@@ -2,8 +2,10 @@
 // urban_canyon_2, 10 minutes each; rtk and 3dla-ne on 3 seeds, lio, lc, 3dla, 3dla-cl on the
 // first; prints the comparison table (canyon evaluate --table) and checks the goals: 3dla-ne
 // fix rate >= 2.25x rtk's and >= rtk + 15 points, wrong fixes <= 1 % of fixed epochs, 3D mean
-// error <= 0.5 m, availability 100 %, NLOS precision and recall >= 0.9 (uc1) / 0.8 (uc2), and
-// fix rate rtk < 3dla < 3dla-ne.
+// error <= 0.5 m, availability 100 %, NLOS precision and recall >= 0.9 (uc1) / 0.8 (uc2), the
+// same fix-rate goals against RTKLIB (rnx2rtkp, when installed), fix rate rtk < 3dla < 3dla-ne
+// and 3dla-cl < 3dla-ne, 3D error 3dla-ne < lc, lio; Table 2 (3D error 60-keyframe map <
+// 20-keyframe < drifted) and Fig. 11 (ADOP falling with --vs-weight 0, 1, 2.5 over 60 s).
 #include <unistd.h>
 
 #include <filesystem>
@@ -73,6 +75,33 @@ void RunScene(const std::string& scene, double nlos_goal) {
       }
       auto t = test::RunCanyon("evaluate --table" + runs + " --truth " + d.string() + rtklib);
       std::cout << scene << " (seed 1):\n" << t.output << "\n";
+      // Table 2 (NLOS map) and Fig. 11 (ADOP against the VS weight, first 60 s).
+      for (const auto& [name, args] : std::vector<std::pair<std::string, std::string>>{
+               {"pcm20", "--pcm-window 20"}, {"drifted", "--nlos-map drifted"},
+               {"vs0", "--vs-weight 0 --lio-max-duration 60"},
+               {"vs1", "--vs-weight 1 --lio-max-duration 60"},
+               {"vs2.5", "--vs-weight 2.5 --lio-max-duration 60"}}) {
+        const fs::path out = d / "runs" / name;
+        auto r = test::RunCanyon("estimate " + d.string() + " -m 3dla-ne " + args + " -o " + out.string());
+        ASSERT_EQ(r.status, 0) << name << ": " << r.output;
+        auto e = test::RunCanyon("evaluate " + out.string() + " --truth " + d.string());
+        ASSERT_EQ(e.status, 0) << e.output;
+        m[name].push_back(Metrics(out));
+      }
+    }
+    // RTKLIB on the same RINEX, every seed (fix rate over all rover epochs).
+    const fs::path conf = test::DataRoot() / "rtklib" / "sim_l1.conf";
+    if (test::RunShell("command -v rnx2rtkp").status == 0 && fs::exists(conf)) {
+      const fs::path pos = d / "runs" / "rtklib.pos";
+      if (!fs::exists(pos)) {
+        test::RunShell("rnx2rtkp -k " + conf.string() + " -o " + pos.string() + " " +
+                       (d / "gnss/rover.obs").string() + " " + (d / "gnss/base.obs").string() + " " +
+                       (d / "gnss/nav.rnx").string());
+      }
+      const fs::path out = d / "runs" / "rtklib";
+      auto e = test::RunCanyon("evaluate --solution " + pos.string() + " --truth " + d.string() +
+                               " -o " + out.string());
+      if (e.status == 0) m["rtklib"].push_back(Metrics(out));
     }
   }
   for (size_t k = 0; k < m["3dla-ne"].size(); ++k) {
@@ -95,6 +124,24 @@ void RunScene(const std::string& scene, double nlos_goal) {
   EXPECT_LT(Num(m["3dla-ne"][0], "err3d_mean"), Num(m["lc"][0], "err3d_mean"));
   EXPECT_LT(Num(m["3dla-ne"][0], "err3d_mean"), Num(m["lio"][0], "err3d_mean"));
   EXPECT_LT(Num(m["3dla-cl"][0], "fix_rate"), Num(m["3dla-ne"][0], "fix_rate"));
+  // RTKLIB: at least 2.25x its fix rate and 15 points above it, every seed.
+  for (size_t k = 0; k < m["rtklib"].size() && k < m["3dla-ne"].size(); ++k) {
+    std::cout << scene << " seed " << k + 1 << ": RTKLIB fix " << Num(m["rtklib"][k], "fix_rate")
+              << "\n";
+    EXPECT_GE(Num(m["3dla-ne"][k], "fix_rate"), 2.25 * Num(m["rtklib"][k], "fix_rate"));
+    EXPECT_GE(Num(m["3dla-ne"][k], "fix_rate"), Num(m["rtklib"][k], "fix_rate") + 0.15);
+  }
+  // Table 2: the drifted map worse than a 20-keyframe map, worse than the 60-keyframe default.
+  std::cout << scene << " Table 2 err3d: 60 " << Num(m["3dla-ne"][0], "err3d_mean") << ", 20 "
+            << Num(m["pcm20"][0], "err3d_mean") << ", drifted " << Num(m["drifted"][0], "err3d_mean")
+            << "\n";
+  EXPECT_LT(Num(m["3dla-ne"][0], "err3d_mean"), Num(m["pcm20"][0], "err3d_mean"));
+  EXPECT_LT(Num(m["pcm20"][0], "err3d_mean"), Num(m["drifted"][0], "err3d_mean"));
+  // Fig. 11: the ADOP falls as the VS weight rises.
+  std::cout << scene << " Fig. 11 ADOP: " << Num(m["vs0"][0], "adop_mean") << " / "
+            << Num(m["vs1"][0], "adop_mean") << " / " << Num(m["vs2.5"][0], "adop_mean") << "\n";
+  EXPECT_GT(Num(m["vs0"][0], "adop_mean"), Num(m["vs1"][0], "adop_mean"));
+  EXPECT_GT(Num(m["vs1"][0], "adop_mean"), Num(m["vs2.5"][0], "adop_mean"));
   fs::remove_all(root);
 }
 
