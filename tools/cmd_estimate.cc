@@ -53,7 +53,7 @@ struct EstimateArgs {
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
   int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
   double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
-  std::string vs_map = "lio";          // 3dla*: --vs-map
+  std::string vs_map = "fixed";        // 3dla*: --vs-map
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {

@@ -202,9 +202,9 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.max_code_residual_sigma = in.code_outlier_sigma;
   req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
   req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
-  req.window.vs.map = in.vs_map == "nlos"    ? tdla::VsMap::kNlos
-                      : in.vs_map == "fixed" ? tdla::VsMap::kFixed
-                                             : tdla::VsMap::kLio;
+  req.window.vs.map = in.vs_map == "nlos"  ? tdla::VsMap::kNlos
+                      : in.vs_map == "lio" ? tdla::VsMap::kLio
+                                           : tdla::VsMap::kFixed;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);

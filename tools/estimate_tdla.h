@@ -38,7 +38,7 @@ struct TdlaEstimateInputs {
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
   int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
   double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)
-  std::string vs_map = "lio";  // --vs-map lio | fixed | nlos: where the VS planes come from
+  std::string vs_map = "fixed";  // --vs-map fixed | lio | nlos: where the VS planes come from
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.
