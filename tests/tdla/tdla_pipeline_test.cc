@@ -218,6 +218,13 @@ TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   o.max_phase_residual_m = 0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("max_phase_residual_m"), std::string::npos);
+  o = {};
+  o.cold_fix_max_adop_cycles = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("cold_fix_max_adop_cycles"), std::string::npos);
+  o = {};
+  o.cold_fix_confirm_epochs = 0;
+  EXPECT_FALSE(o.IsValid(&why));
   TdlaRunRequest req;
   req.dataset = "/nonexistent/dataset";
   req.out = TempDir("bad").string();

@@ -45,6 +45,11 @@ TEST(TdlaOptions, Validation) {
   VsOptions v;
   v.vs_weight = -1;
   EXPECT_FALSE(v.IsValid(&why));
+  v = {};
+  v.plane_neighbours = 2;  // two points span no plane
+  EXPECT_FALSE(v.IsValid(&why));
+  EXPECT_NE(why.find("plane_neighbours"), std::string::npos);
+  EXPECT_EQ(VsOptions{}.map, VsMap::kFixed);
   NlosMapOptions n;
   n.step_m = 0;
   EXPECT_FALSE(n.IsValid(&why));
