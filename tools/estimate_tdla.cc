@@ -202,9 +202,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.max_code_residual_sigma = in.code_outlier_sigma;
   req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
   req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
-  req.window.vs.map = in.vs_map == "nlos"  ? tdla::VsMap::kNlos
-                      : in.vs_map == "lio" ? tdla::VsMap::kLio
-                                           : tdla::VsMap::kFixed;
+  req.window.vs.map = *tdla::VsMapFromName(in.vs_map);  // checked in RunTdlaEstimate
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -225,7 +223,7 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   if (!std::isfinite(in.cold_fix_max_adop) || in.cold_fix_max_adop <= 0) {
     return ReportError(BadInput("--cold-fix-max-adop must be > 0 (cycles)"));
   }
-  if (in.vs_map != "nlos" && in.vs_map != "fixed" && in.vs_map != "lio") {
+  if (!tdla::VsMapFromName(in.vs_map)) {
     return ReportError(BadInput("--vs-map must be 'nlos', 'fixed' or 'lio'"));
   }
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));

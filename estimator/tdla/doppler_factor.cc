@@ -76,7 +76,6 @@ class DopplerCost : public ceres::CostFunction {
     const Jet rj = Residual(m_, a, b, va, vb, &d);
     r[0] = rj.a;
     const Eigen::Vector3d g = VelocityGradient(m_, pk, pk1);
-    const double alpha = single_ ? 0.0 : m_.link.alpha;
     auto velocity_block = [&](double* j, double weight) {
       if (j == nullptr) return;
       for (int i = 0; i < 9; ++i) j[i] = i < 3 ? weight * g(i) : 0.0;
@@ -92,8 +91,8 @@ class DopplerCost : public ceres::CostFunction {
     if (J[1] != nullptr) {
       for (int i = 0; i < 7; ++i) J[1][i] = rj.v[7 + i];
     }
-    velocity_block(J[2], 1.0 - alpha);
-    velocity_block(J[3], alpha);
+    velocity_block(J[2], 1.0 - m_.link.alpha);
+    velocity_block(J[3], m_.link.alpha);
     if (J[4] != nullptr) J[4][0] = -1.0 / m_.sigma_mps;
     return true;
   }

@@ -29,6 +29,22 @@ bool TdlaWeightOptions::IsValid(std::string* why) const {
   return true;
 }
 
+const char* VsMapName(VsMap map) {
+  switch (map) {
+    case VsMap::kNlos: return "nlos";
+    case VsMap::kFixed: return "fixed";
+    case VsMap::kLio: return "lio";
+  }
+  return "lio";
+}
+
+std::optional<VsMap> VsMapFromName(const std::string& name) {
+  for (VsMap m : {VsMap::kNlos, VsMap::kFixed, VsMap::kLio}) {
+    if (name == VsMapName(m)) return m;
+  }
+  return std::nullopt;
+}
+
 bool VsOptions::IsValid(std::string* why) const {
   if (points_per_keyframe < 0) return Fail(why, "vs.points_per_keyframe must be >= 0");
   if (!Positive(sigma_m)) return Fail(why, "vs.sigma_m must be > 0");

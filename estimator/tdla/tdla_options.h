@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "estimator/spp/spp_options.h"
@@ -30,6 +31,10 @@ enum class VsMap {
   kFixed,  // the same map built only from the keyframes whose GNSS solution was fixed
   kLio,    // the LIO's own local map (its scan-to-map matches): the VS see the map pose only
 };
+
+// "fixed", "lio", "nlos" (the --vs-map names, run.json's vs_map); nullopt for another name.
+const char* VsMapName(VsMap map);
+std::optional<VsMap> VsMapFromName(const std::string& name);
 
 struct VsOptions {
   int points_per_keyframe = 200;  // the paper: 200 randomly selected virtual satellites

@@ -213,7 +213,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"map_offset", wopt.map_offset},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
-                  {"vs_map", wopt.vs.map == VsMap::kNlos ? "nlos" : wopt.vs.map == VsMap::kFixed ? "fixed" : "lio"},
+                  {"vs_map", VsMapName(wopt.vs.map)},
                   {"lio_window_keyframes", lopt.window_keyframes},
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},

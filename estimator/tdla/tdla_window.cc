@@ -251,7 +251,7 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
                                          current.pose[5]).normalized();
     auto t0 = Clock::now();
     // The map serves the NLOS exclusion and the virtual satellites on it (also in 3dla).
-    const bool map_needed = m.o.nlos_exclusion || (m.o.vs.map != VsMap::kLio && m.o.vs.vs_weight > 0);
+    const bool map_needed = m.o.nlos_exclusion || m.VsOnNlosMap();
     if (!points_lidar.empty() && map_needed) {
       const Eigen::Isometry3d T = m.extrinsic.T_body_lidar();
       std::vector<Eigen::Vector3d> body;
@@ -283,7 +283,7 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       // would dominate the run time); with the corrected map the held poses follow the graph.
       if (static_cast<int>(m.map_pending.size()) >= m.o.nlos_map_batch_keyframes) {
         for (auto& k : m.map_pending) {
-          if (k.fixed && m.o.vs.map == VsMap::kFixed) m.vs_map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
+          if (k.fixed && m.VsOnFixedMap()) m.vs_map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
           m.map.AddKeyframe(k.id, k.pose, k.points, k.top_ring);
         }
         m.map_pending.clear();
@@ -319,7 +319,7 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       auto gp = m.graph.poses().lower_bound(m.map.FirstId());
       for (; gp != m.graph.poses().end(); ++gp) held.insert(*gp);
       m.map.UpdatePoses(held);
-      if (m.o.vs.map == VsMap::kFixed) m.vs_map.UpdatePoses(held);
+      if (m.VsOnFixedMap()) m.vs_map.UpdatePoses(held);
       m.map_poses_dirty = false;
     }
     stats_.pose_graph_s += Since(t0);

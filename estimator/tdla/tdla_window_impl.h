@@ -250,6 +250,9 @@ struct TdlaWindow::Impl {
     return AntennaWorldEnu<double>(pose, pose, o.map_offset ? offset : nullptr, l1);
   }
   void Solved(ceres::Problem* problem, TdlaStats* st);
+  // The virtual satellites take their planes from the NLOS map or its fixed-keyframe copy.
+  bool VsOnNlosMap() const { return o.vs.map != VsMap::kLio && o.vs.vs_weight > 0; }
+  bool VsOnFixedMap() const { return o.vs.map == VsMap::kFixed && o.vs.vs_weight > 0; }
 };
 
 }  // namespace canyon::tdla

@@ -47,61 +47,55 @@ void RunScene(const std::string& scene, double nlos_goal) {
     auto sim = test::RunCanyon("simulate " + yaml + " --duration 600 --seed " + std::to_string(seed) +
                                " -o " + d.string());
     ASSERT_EQ(sim.status, 0) << sim.output;
+    // `canyon estimate -m METHOD ARGS` into runs/NAME, evaluated; its metrics under m[NAME].
+    auto run = [&](const std::string& name, const std::string& method, const std::string& args) {
+      const fs::path out = d / "runs" / name;
+      auto r = test::RunCanyon("estimate " + d.string() + " -m " + method + args + " -o " + out.string());
+      ASSERT_EQ(r.status, 0) << name << ": " << r.output;
+      auto e = test::RunCanyon("evaluate " + out.string() + " --truth " + d.string());
+      ASSERT_EQ(e.status, 0) << e.output;
+      m[name].push_back(Metrics(out));
+    };
     std::vector<std::string> methods = {"rtk", "3dla-ne"};
     if (seed == 1) {
       for (const char* x : {"lio", "lc", "3dla", "3dla-cl"}) methods.push_back(x);
     }
     for (const std::string& method : methods) {
-      const fs::path out = d / "runs" / method;
-      auto r = test::RunCanyon("estimate " + d.string() + " -m " + method + " -o " + out.string());
-      ASSERT_EQ(r.status, 0) << method << ": " << r.output;
-      auto e = test::RunCanyon("evaluate " + out.string() + " --truth " + d.string());
-      ASSERT_EQ(e.status, 0) << e.output;
-      m[method].push_back(Metrics(out));
+      run(method, method, "");
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    // RTKLIB on the same RINEX, every seed (fix rate over all rover epochs).
+    std::string rtklib;
+    const fs::path conf = test::DataRoot() / "rtklib" / "sim_l1.conf";
+    if (test::RunShell("command -v rnx2rtkp").status == 0 && fs::exists(conf)) {
+      const fs::path pos = d / "runs" / "rtklib.pos";
+      test::RunShell("rnx2rtkp -k " + conf.string() + " -o " + pos.string() + " " +
+                     (d / "gnss/rover.obs").string() + " " + (d / "gnss/base.obs").string() + " " +
+                     (d / "gnss/nav.rnx").string());
+      const fs::path out = d / "runs" / "rtklib";
+      auto e = test::RunCanyon("evaluate --solution " + pos.string() + " --truth " + d.string() +
+                               " -o " + out.string());
+      if (e.status == 0) {
+        m["rtklib"].push_back(Metrics(out));
+        rtklib = " --rtklib " + pos.string();
+      }
     }
     if (seed == 1) {
       std::string runs;
       for (const char* x : {"rtk", "lio", "lc", "3dla", "3dla-ne", "3dla-cl"}) {
         runs += " " + (d / "runs" / x).string();
       }
-      std::string rtklib;
-      const fs::path conf = test::DataRoot() / "rtklib" / "sim_l1.conf";
-      if (test::RunShell("command -v rnx2rtkp").status == 0 && fs::exists(conf)) {
-        const fs::path pos = d / "runs" / "rtklib.pos";
-        test::RunShell("rnx2rtkp -k " + conf.string() + " -o " + pos.string() + " " +
-                       (d / "gnss/rover.obs").string() + " " + (d / "gnss/base.obs").string() + " " +
-                       (d / "gnss/nav.rnx").string());
-        if (fs::exists(pos)) rtklib = " --rtklib " + pos.string();
-      }
       auto t = test::RunCanyon("evaluate --table" + runs + " --truth " + d.string() + rtklib);
       std::cout << scene << " (seed 1):\n" << t.output << "\n";
       // Table 2 (NLOS map) and Fig. 11 (ADOP against the VS weight, first 60 s).
       for (const auto& [name, args] : std::vector<std::pair<std::string, std::string>>{
-               {"pcm20", "--pcm-window 20"}, {"drifted", "--nlos-map drifted"},
-               {"vs0", "--vs-weight 0 --lio-max-duration 60"},
-               {"vs1", "--vs-weight 1 --lio-max-duration 60"},
-               {"vs2.5", "--vs-weight 2.5 --lio-max-duration 60"}}) {
-        const fs::path out = d / "runs" / name;
-        auto r = test::RunCanyon("estimate " + d.string() + " -m 3dla-ne " + args + " -o " + out.string());
-        ASSERT_EQ(r.status, 0) << name << ": " << r.output;
-        auto e = test::RunCanyon("evaluate " + out.string() + " --truth " + d.string());
-        ASSERT_EQ(e.status, 0) << e.output;
-        m[name].push_back(Metrics(out));
+               {"pcm20", " --pcm-window 20"}, {"drifted", " --nlos-map drifted"},
+               {"vs0", " --vs-weight 0 --lio-max-duration 60"},
+               {"vs1", " --vs-weight 1 --lio-max-duration 60"},
+               {"vs2.5", " --vs-weight 2.5 --lio-max-duration 60"}}) {
+        run(name, "3dla-ne", args);
+        if (::testing::Test::HasFatalFailure()) return;
       }
-    }
-    // RTKLIB on the same RINEX, every seed (fix rate over all rover epochs).
-    const fs::path conf = test::DataRoot() / "rtklib" / "sim_l1.conf";
-    if (test::RunShell("command -v rnx2rtkp").status == 0 && fs::exists(conf)) {
-      const fs::path pos = d / "runs" / "rtklib.pos";
-      if (!fs::exists(pos)) {
-        test::RunShell("rnx2rtkp -k " + conf.string() + " -o " + pos.string() + " " +
-                       (d / "gnss/rover.obs").string() + " " + (d / "gnss/base.obs").string() + " " +
-                       (d / "gnss/nav.rnx").string());
-      }
-      const fs::path out = d / "runs" / "rtklib";
-      auto e = test::RunCanyon("evaluate --solution " + pos.string() + " --truth " + d.string() +
-                               " -o " + out.string());
-      if (e.status == 0) m["rtklib"].push_back(Metrics(out));
     }
   }
   for (size_t k = 0; k < m["3dla-ne"].size(); ++k) {
