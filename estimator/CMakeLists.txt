@@ -38,6 +38,7 @@ canyon_library(canyon_estimator
     rtk/rtk_run.cc
     tdla/tdla_options.cc
     tdla/cold_fix_gate.cc
+    tdla/code_reanchor.cc
     tdla/gnss_weights.cc
     tdla/dd_code_factor.cc
     tdla/dd_carrier_factor.cc
@@ -69,6 +70,7 @@ canyon_library(canyon_estimator
     lio/imu_factor.cc
     lio/marginalization.cc
     lio/lio_options.cc
+    lio/robust_loss.cc
     lio/lio_estimator.cc
     lio/lio_run.cc
     lio/lio_dataset.cc

@@ -54,6 +54,8 @@ struct EstimateArgs {
   int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
   double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
   std::string vs_map = "fixed";        // 3dla*: --vs-map
+  std::string lidar_loss = "cauchy";   // lio, lc, 3dla*: --lidar-loss
+  std::string code_loss = "cauchy";    // 3dla*: --code-loss
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -150,7 +152,8 @@ std::vector<PosRecord> ToPosRecords(const std::vector<SppEpochResult>& res) {
 int RunEstimate(EstimateArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (a.method == "lio") {  // LiDAR/IMU only: no GNSS inputs (tools/estimate_lio.h)
-    return RunLioEstimate({a.dataset, a.out, a.init_pose, a.lio_window, a.lio_max_duration_s});
+    return RunLioEstimate(
+        {a.dataset, a.out, a.init_pose, a.lio_window, a.lio_max_duration_s, a.lidar_loss});
   }
   Status st = ResolveInputs(&a);
   if (!st) return ReportError(st.error());
@@ -176,7 +179,8 @@ int RunEstimate(EstimateArgs a) {
                             a.elevation_mask_deg, a.init_pose, a.lio_window,
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
                             a.doppler_ratio, a.map_offset, a.code_outlier_sigma,
-                            a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map});
+                            a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map, a.lidar_loss,
+                            a.code_loss});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -305,6 +309,15 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "map pose), the NLOS point-cloud map (nlos) or its fixed keyframes only "
                   "(fixed), both on the world pose when the map is corrected")
       ->check(CLI::IsMember({"lio", "fixed", "nlos"}))
+      ->capture_default_str();
+  app->add_option("--lidar-loss", a->lidar_loss,
+                  "lio, lc, 3dla*: robust loss of the LiDAR point-to-plane factors (cauchy "
+                  "redescends: a passing bus is dropped, not just bounded)")
+      ->check(CLI::IsMember({"huber", "cauchy"}))
+      ->capture_default_str();
+  app->add_option("--code-loss", a->code_loss,
+                  "3dla*: robust loss of the DD code factors, scale 1 sigma")
+      ->check(CLI::IsMember({"huber", "cauchy"}))
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

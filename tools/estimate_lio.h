@@ -17,6 +17,7 @@ struct LioEstimateInputs {
   std::string init_pose;  // "e,n,u,qw,qx,qy,qz[,ve,vn,vu]" (body, ENU of meta.json origin)
   int window_keyframes = 10;
   double max_duration_s = 0.0;  // 0: all sweeps
+  std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -87,7 +87,7 @@ int RunLc(const TdlaEstimateInputs& in) {
   const double rtk_s = Since(t0);
   t0 = Clock::now();
   if (int rc = RunLioEstimate({in.dataset, (out_dir / "lio").string(), in.init_pose,
-                               in.lio_window, in.lio_max_duration_s});
+                               in.lio_window, in.lio_max_duration_s, in.lidar_loss});
       rc != 0) {
     return rc;
   }
@@ -203,6 +203,8 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
   req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
   req.window.vs.map = *tdla::VsMapFromName(in.vs_map);  // checked in RunTdlaEstimate
+  req.lidar_loss = *lio::RobustLossFromName(in.lidar_loss);  // checked in RunTdlaEstimate
+  req.window.code_loss = *lio::RobustLossFromName(in.code_loss);
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -225,6 +227,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   }
   if (!tdla::VsMapFromName(in.vs_map)) {
     return ReportError(BadInput("--vs-map must be 'nlos', 'fixed' or 'lio'"));
+  }
+  if (!lio::RobustLossFromName(in.lidar_loss) || !lio::RobustLossFromName(in.code_loss)) {
+    return ReportError(BadInput("--lidar-loss and --code-loss must be 'huber' or 'cauchy'"));
   }
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));
   if (in.map_offset != "on" && in.map_offset != "off") {

@@ -39,6 +39,8 @@ struct TdlaEstimateInputs {
   int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
   double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)
   std::string vs_map = "fixed";  // --vs-map fixed | lio | nlos: where the VS planes come from
+  std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy (the LIO's point-to-plane)
+  std::string code_loss = "cauchy";   // --code-loss huber | cauchy (3dla*: DD code)
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

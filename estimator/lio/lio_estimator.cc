@@ -74,9 +74,12 @@ struct LioEstimator::Impl {
   std::unique_ptr<ceres::CostFunction> prior_cost;
   std::unique_ptr<ceres::CostFunction> initial_prior_cost;
   std::unique_ptr<ceres::Manifold> manifold{PoseManifold()};
-  std::unique_ptr<ceres::LossFunction> huber;
+  std::unique_ptr<ceres::LossFunction> lidar_loss;
+  std::unique_ptr<ceres::LossFunction> coarse_loss;  // rounds before the last
   explicit Impl(const LioOptions& o) : map(o.map) {
-    if (o.lidar_huber > 0) huber = std::make_unique<ceres::HuberLoss>(o.lidar_huber);
+    lidar_loss = MakeRobustLoss(o.lidar_loss, o.lidar_loss_scale);
+    coarse_loss = o.coarse_rounds_huber ? MakeRobustLoss(RobustLoss::kHuber, o.lidar_loss_scale)
+                                        : MakeRobustLoss(o.lidar_loss, o.lidar_loss_scale);
   }
 };
 
@@ -214,7 +217,8 @@ void LioEstimator::Solve(Frame* current, bool final_round) {
   }
   for (Frame* f : frames) {
     for (auto& c : f->lidar_costs) {
-      problem.AddResidualBlock(c.get(), impl_->huber.get(), f->state.pose.data());
+      problem.AddResidualBlock(c.get(), (final_round ? impl_->lidar_loss : impl_->coarse_loss).get(),
+                               f->state.pose.data());
     }
   }
   std::vector<WindowFrame> views;
@@ -257,7 +261,7 @@ void LioEstimator::MarginalizeOldest() {
                     {old->state.pose.data(), old->state.speed_bias.data(),
                      next->state.pose.data(), next->state.speed_bias.data()});
   }
-  for (auto& c : old->lidar_costs) info->AddFactor(c.get(), impl_->huber.get(), {old->state.pose.data()});
+  for (auto& c : old->lidar_costs) info->AddFactor(c.get(), impl_->lidar_loss.get(), {old->state.pose.data()});
   std::vector<const double*> drop = {old->state.pose.data(), old->state.speed_bias.data()};
   const WindowFrame old_view = ViewOf(old->id, &old->state);
   if (extension_ != nullptr) extension_->Marginalize(old_view, info.get(), &drop);

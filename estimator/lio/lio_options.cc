@@ -17,6 +17,7 @@ bool LioOptions::IsValid(std::string* why) const {
   if (max_factor_features < 10) return fail("max_factor_features must be >= 10");
   if (max_map_features < max_factor_features) return fail("max_map_features must be >= max_factor_features");
   if (!(lidar_sigma_m > 0) || !(max_match_distance_m > 0)) return fail("LiDAR sigma and match distance must be positive");
+  if (!(lidar_loss_scale > 0)) return fail("lidar_loss_scale must be positive");
   if (registration_rounds < 1 || solver_iterations < 1) return fail("rounds and iterations must be >= 1");
   if (!(max_imu_gap_s > 0)) return fail("max_imu_gap_s must be positive");
   if (!(init_position_sigma_m > 0) || !(init_rotation_sigma_rad > 0) || !(init_velocity_sigma_mps > 0) ||

@@ -8,6 +8,7 @@
 #include "estimator/lidar/local_map.h"
 #include "estimator/lidar/plane_features.h"
 #include "estimator/lio/imu_preintegration.h"
+#include "estimator/lio/robust_loss.h"
 
 namespace canyon::lio {
 
@@ -22,7 +23,15 @@ struct LioOptions {
   int max_factor_features = 300;            // point-to-plane factors per sweep (even subsample)
   int max_map_features = 1500;              // features a keyframe adds to the map (even subsample)
   double lidar_sigma_m = 0.05;              // point-to-plane sigma
-  double lidar_huber = 1.0;                 // Huber on the whitened residual
+  // Robust loss on the whitened residual (robust_loss.h). Cauchy since session 9: with Huber a
+  // bus passing beside the car (up to 40 % of a sweep's returns) dragged urban_canyon_2's LIO
+  // 7 m along the street in 3 s; docs/lio.md.
+  RobustLoss lidar_loss = RobustLoss::kCauchy;
+  double lidar_loss_scale = 1.0;
+  // The registration rounds before the last solve with Huber at the same scale: Cauchy's weights
+  // vanish for a frame that starts far off (after a bus or an outage), Huber still pulls it
+  // back; the last round's Cauchy then drops what stays far.
+  bool coarse_rounds_huber = true;
   double max_match_distance_m = 1.0;
   int registration_rounds = 2;              // correspondence searches per sweep
   int min_matches = 30;                     // fewer: the sweep only propagates the IMU

@@ -51,6 +51,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
   if (!meta.ok()) return Result<LioRunSummary>(meta.error());
   LioOptions opt;
   opt.window_keyframes = in.window_keyframes;
+  opt.lidar_loss = in.lidar_loss;
   opt.extrinsic = meta->Extrinsic();
   const std::string extrinsic_source =
       meta->lidar.has_extrinsic ? "meta.json" : "default (UrbanNav: R = I, p = [0, 0, 0.28] m)";
@@ -150,6 +151,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
                   {"keyframe_rotation_deg", opt.keyframe_rotation_deg},
                   {"keyframe_interval_s", opt.keyframe_interval_s},
                   {"max_factor_features", opt.max_factor_features}, {"lidar_sigma_m", opt.lidar_sigma_m},
+                  {"lidar_loss", RobustLossName(opt.lidar_loss)},
                   {"registration_rounds", opt.registration_rounds},
                   {"earth_rotation", opt.earth_rotation}};
   j["sweep_files"] = files.size();

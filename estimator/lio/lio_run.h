@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "estimator/lio/robust_loss.h"
 
 namespace canyon::lio {
 
@@ -23,6 +24,7 @@ struct LioRunRequest {
   std::string init_pose;  // "e,n,u,qw,qx,qy,qz[,ve,vn,vu]" (body, ENU of meta.json origin)
   int window_keyframes = 10;
   double max_duration_s = 0.0;  // 0: all sweeps
+  RobustLoss lidar_loss = RobustLoss::kCauchy;  // --lidar-loss
 };
 
 struct LioRunSummary {

@@ -1,8 +1,43 @@
 // TdlaWindow::Impl::Prepare: one GNSS epoch made ready for the window (satellite states, SD
 // observations, NLOS exclusion, cycle slips, the DD code / carrier / Doppler factors).
+#include "estimator/tdla/code_reanchor.h"
+#include "estimator/tdla/map_offset_factor.h"
 #include "estimator/tdla/tdla_window_impl.h"
 
 namespace canyon::tdla {
+
+void TdlaWindow::Impl::ReanchorOnCode(
+    const std::vector<std::pair<DdPair, DdCodeMeasurement>>& codes, const lio::WindowFrame& kf,
+    const lio::WindowFrame& c, double* offset, const GnssEpochInput& in, TdlaStats* st) {
+  std::vector<DdCodeMeasurement> ms;
+  for (const auto& pm : codes) ms.push_back(pm.second);
+  CodeReanchorOptions ro;
+  ro.gate_m = o.max_code_innovation_m;
+  ro.min_pairs = std::max(ro.min_pairs, o.min_epoch_code_pairs);
+  const std::optional<Eigen::Vector3d> d = CodeOffsetCorrection(ms, kf.pose, c.pose, offset, ro);
+  if (!d) {
+    reanchor_votes = 0;
+    return;
+  }
+  // The same offset (within 3 m) from kReanchorConfirmEpochs epochs in a row, 0.3 s apart at
+  // most: one epoch's codes in a canyon can agree on a wrong place.
+  const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(offset) + *d;
+  const bool same = reanchor_votes > 0 && (target - reanchor_target).norm() < 3.0 &&
+                    std::abs(in.rover->time - reanchor_time) < 0.3;
+  reanchor_votes = same ? reanchor_votes + 1 : 1;
+  reanchor_target = target;
+  reanchor_time = in.rover->time;
+  if (reanchor_votes < kReanchorConfirmEpochs) return;
+  reanchor_votes = 0;
+  for (int a = 0; a < 3; ++a) offset[a] += (*d)[a];
+  // The random walk from the previous frame's offset would pull the jump back: loosened to it.
+  for (Residual& r : cur->offset_res) {
+    if (r.blocks.size() == 2 && r.blocks[1] == offset) {
+      r.cost.reset(CreateMapOffsetRandomWalkFactor(std::max(d->norm(), 1.0)));
+    }
+  }
+  ++st->code_reanchors;
+}
 
 std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
                                                  const lio::WindowFrame& c, double* offset,
@@ -175,6 +210,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   }
   auto mark_used = [&](int i) { ep->sats[rec[e.obs[i].sat]].used = true; };
   // DD code.
+  std::vector<std::pair<DdPair, DdCodeMeasurement>> codes;
   for (const DdPair& p : FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps)) {
     const SdObservation& s = e.obs[p.sat];
     const SdObservation& w = e.obs[p.master];
@@ -184,6 +220,10 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     m.w = dsat[p.master];
     m.dd_code_m = s.sd_code_m() - w.sd_code_m();
     m.sigma_m = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], 1.0).code_m;
+    codes.emplace_back(p, m);
+  }
+  if (ep->offset != nullptr && o.code_reanchor) ReanchorOnCode(codes, kf, c, ep->offset, in, st);
+  for (const auto& [p, m] : codes) {
     const double v = DdCodeResidual(m, kf.pose, c.pose, ep->offset) * m.sigma_m;
     if (!std::isfinite(v) || std::abs(v) > o.max_code_innovation_m) {
       ++st->code_gated;
@@ -197,7 +237,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       r.cost.reset(CreateDdCodeFactor(m));
       r.blocks = {kf.pose, c.pose};
     }
-    r.loss = &huber;
+    r.loss = code_loss.get();
     ep->code.push_back({static_cast<int>(ep->res.size()), p.sat, p.master});
     ep->res.push_back(std::move(r));
     ep->real_information += 1.0 / (m.sigma_m * m.sigma_m);

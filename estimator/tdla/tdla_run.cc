@@ -89,6 +89,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
   if (!meta.ok()) return meta.error();
   lio::LioOptions lopt;
   lopt.window_keyframes = in.lio_window;
+  lopt.lidar_loss = in.lidar_loss;
   lopt.extrinsic = meta->Extrinsic();
   for (const std::string& w : meta->FallbackWarnings()) summary.warnings.push_back(w);
   const int64_t time_offset_ns = meta->LidarTimeOffsetNs();
@@ -215,6 +216,8 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
                   {"vs_map", VsMapName(wopt.vs.map)},
                   {"lio_window_keyframes", lopt.window_keyframes},
+                  {"lidar_loss", lio::RobustLossName(lopt.lidar_loss)},
+                  {"code_loss", lio::RobustLossName(wopt.code_loss)},
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},
                   {"min_fix_ambiguities", wopt.min_fix_ambiguities},
@@ -233,7 +236,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"nlos_excluded", ts.nlos_excluded}, {"td_slips", ts.td_slips},
                {"lli_slips", ts.lli_slips}, {"code_gated", ts.code_gated},
                {"phase_outliers", ts.phase_outliers},
-               {"code_outliers", ts.code_outliers},
+               {"code_outliers", ts.code_outliers}, {"code_reanchors", ts.code_reanchors},
                {"vs_candidates", ts.vs_candidates}, {"vs_factors", ts.vs_factors},
                {"cold_fixes_waiting", ts.cold_fixes_waiting},
                {"graph_optimisations", ts.graph_optimisations}};

@@ -29,6 +29,7 @@ struct TdlaRunRequest {
   std::string init_pose;
   int lio_window = 10;
   double max_duration_s = 0.0;
+  lio::RobustLoss lidar_loss = lio::RobustLoss::kCauchy;  // the LIO's point-to-plane factors
   TdlaWindowOptions window;        // method, --pcm-window, --vs-weight, --nlos-map applied on top
 };
 

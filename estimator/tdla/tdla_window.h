@@ -35,6 +35,7 @@
 #include "core/observation.h"
 #include "estimator/lambda/lambda.h"
 #include "estimator/lidar/lidar_extrinsic.h"
+#include "estimator/lio/robust_loss.h"
 #include "estimator/lio/window_extension.h"
 #include "estimator/rtk/rtk_solution.h"
 #include "estimator/tdla/tdla_options.h"
@@ -53,6 +54,9 @@ struct TdlaWindowOptions {
   bool use_doppler = true;
   double elevation_mask_deg = 15.0;
   double max_code_innovation_m = 30.0;  // DD code at the prediction beyond this: dropped
+  // Most DD codes of an epoch (>= 5) beyond that gate: the window, not the satellites, is off
+  // (the LIO lost track); the map offset is re-anchored on the codes (code_reanchor.h).
+  bool code_reanchor = true;
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
   int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
   double ratio_threshold = 3.0;
@@ -65,6 +69,11 @@ struct TdlaWindowOptions {
   // urban_canyon_1 at 4 sigma it changed little, docs/tdla.md); the worst one per epoch takes
   // its satellite's code and carrier out for code_suspect_s.
   double max_code_residual_sigma = 0.0;
+  // Robust loss of the DD code factors on the whitened residual, scale 1 sigma
+  // (lio/robust_loss.h). Cauchy since session 9: urban_canyon_2's reflected codes (5-15 m on
+  // LOS satellites, for seconds) kept the Huber window's float 1-3 m off in height, and no fix
+  // came; docs/tdla.md.
+  lio::RobustLoss code_loss = lio::RobustLoss::kCauchy;
   double code_suspect_s = 5.0;
   int nlos_map_batch_keyframes = 5;     // keyframes added to the NLOS map together
   // Map offset (map_offset_factor.h): the GNSS sees map pose + delta, delta a random walk.
@@ -120,7 +129,7 @@ struct TdlaStats {
   int epochs = 0, epochs_attached = 0, epochs_without_base = 0, epochs_few_sats = 0;
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
-      code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0;
+      code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

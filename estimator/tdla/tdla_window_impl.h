@@ -159,7 +159,8 @@ struct TdlaWindow::Impl {
   TdSlipDetector slips;
   NlosMap map;
   GlobalPoseGraph graph;
-  ceres::HuberLoss huber{1.0};
+  ceres::HuberLoss huber{1.0};                   // Doppler
+  std::unique_ptr<ceres::LossFunction> code_loss;  // DD code (options.code_loss)
   ceres::HuberLoss phase_huber{3.0};
   std::map<int, GpsTime> suspect_until;  // satellite index -> carrier unused until then
   std::map<int, GpsTime> code_suspect_until;  // satellite index -> code (and carrier) unused until then
@@ -208,6 +209,7 @@ struct TdlaWindow::Impl {
         vs_map(opt.nlos),
         cold_gate(ColdFixOptions{opt.min_fix_ambiguities, opt.cold_fix_confirm_epochs,
                                  opt.cold_fix_max_adop_cycles}) {
+    code_loss = lio::MakeRobustLoss(o.code_loss, 1.0);
     vs_extrinsic.q_body_lidar = Eigen::Quaterniond(ex.R_lidar_to_body).normalized();
     vs_extrinsic.t_body_lidar_m = ex.p_lidar_in_body_m;
     rtk.elevation_mask_deg = o.elevation_mask_deg;
@@ -232,6 +234,15 @@ struct TdlaWindow::Impl {
 
   std::unique_ptr<Epoch> Prepare(const lio::WindowFrame& kf, const lio::WindowFrame& c,
                                  double* offset, const GnssEpochInput& in, TdlaStats* st);
+  // Most DD codes beyond the innovation gate: the frame's map offset moves to what they say
+  // (code_reanchor.h) and its random walk from the previous frame is loosened to the jump.
+  void ReanchorOnCode(const std::vector<std::pair<DdPair, DdCodeMeasurement>>& codes,
+                      const lio::WindowFrame& kf, const lio::WindowFrame& c, double* offset,
+                      const GnssEpochInput& in, TdlaStats* st);
+  static constexpr int kReanchorConfirmEpochs = 3;
+  int reanchor_votes = 0;  // epochs in a row whose codes wanted (about) reanchor_target
+  Eigen::Vector3d reanchor_target = Eigen::Vector3d::Zero();
+  GpsTime reanchor_time;
   // A new frame record; its map offset starts at `offset0`.
   std::unique_ptr<FrameRec> NewFrame(const lio::WindowFrame& f, const std::array<double, 3>& offset0) {
     auto r = std::make_unique<FrameRec>();

@@ -80,6 +80,13 @@ TEST(EstimateCli, BadInputExitsTwo) {
   r = RunCanyon("estimate /nonexistent -m 3dla-ne --vs-map=sky" + out);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("--vs-map"), std::string::npos) << r.output;
+  for (const char* opt : {"--lidar-loss", "--code-loss"}) {
+    r = RunCanyon(std::string("estimate /nonexistent -m 3dla-ne ") + opt + "=l2" + out);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find(opt), std::string::npos) << r.output;
+  }
+  r = RunCanyon("estimate /nonexistent -m lio --lidar-loss=l1" + out);
+  EXPECT_EQ(r.status, 2);
   EXPECT_FALSE(fs::exists(dir / "out"));  // nothing half-written
   // A rover file without a RINEX header.
   std::ofstream(dir / "garbage.obs") << "this is not a RINEX file\n";

@@ -33,7 +33,30 @@ double RayBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::V
   return t;
 }
 
-lidar::ScanCloud Sweep(int index, const Eigen::Vector3d& v) {
+// Entry distance along d from o into the closed box [lo, hi] (1e9: missed).
+double EnterBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& lo,
+                const Eigen::Vector3d& hi) {
+  double tmin = 0, tmax = 1e9;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return 1e9;
+      continue;
+    }
+    double t1 = (lo[a] - o[a]) / d[a], t2 = (hi[a] - o[a]) / d[a];
+    if (t1 > t2) std::swap(t1, t2);
+    tmin = std::max(tmin, t1);
+    tmax = std::min(tmax, t2);
+  }
+  return tmin < tmax && tmin > 0 ? tmin : 1e9;
+}
+
+// A closed box moving at a constant velocity through the room (a bus).
+struct MovingBox {
+  Eigen::Vector3d lo0, hi0;  // at t = 0
+  Eigen::Vector3d v_mps;
+};
+
+lidar::ScanCloud Sweep(int index, const Eigen::Vector3d& v, const MovingBox* bus = nullptr) {
   const Eigen::Vector3d lo(-30, -8, 0), hi(45, 11, 7);
   const Eigen::Vector3d pillar_lo(6, 3, 0), pillar_hi(8, 5, 7);  // breaks the symmetry along x
   lidar::ScanCloud c;
@@ -51,20 +74,10 @@ lidar::ScanCloud Sweep(int index, const Eigen::Vector3d& v) {
       const double el = (-15.0 + 2.0 * ring) * kDegToRad, az = -2.0 * kPi * col / columns;
       const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       const Eigen::Vector3d d = kQ * d_l;
-      double r = RayBox(o, d, lo, hi);
-      // The pillar (a closed box): entry distance when the ray hits it.
-      double tmin = 0, tmax = 1e9;
-      for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-12) {
-          if (o[a] < pillar_lo[a] || o[a] > pillar_hi[a]) tmin = 1e9;
-          continue;
-        }
-        double t1 = (pillar_lo[a] - o[a]) / d[a], t2 = (pillar_hi[a] - o[a]) / d[a];
-        if (t1 > t2) std::swap(t1, t2);
-        tmin = std::max(tmin, t1);
-        tmax = std::min(tmax, t2);
+      double r = std::min(RayBox(o, d, lo, hi), EnterBox(o, d, pillar_lo, pillar_hi));
+      if (bus != nullptr) {
+        r = std::min(r, EnterBox(o, d, bus->lo0 + bus->v_mps * t, bus->hi0 + bus->v_mps * t));
       }
-      if (tmin < tmax && tmin > 0) r = std::min(r, tmin);
       if (r > 80) continue;
       lidar::ScanPoint p;
       p.p_lidar_m = r * d_l;
@@ -118,12 +131,45 @@ TEST(LioEstimator, FollowsConstantVelocityMotionInABoxRoom) {
   EXPECT_NEAR(t, 2.5, 1e-9);
   const Eigen::Vector3d err = last->state.p_enu_m() - TruePosition(t, v);
   EXPECT_LT(err.norm(), 0.03) << err.transpose();
-  // 0.23 deg: measured 0.13 deg (the MTi-10-class gyro noise leaves the attitude to the walls).
+  // 0.23 deg: measured 0.034 deg with the Cauchy loss, 0.13 deg with Huber (the MTi-10-class
+  // gyro noise leaves the attitude to the walls; Huber let the wrong matches at the room's edges
+  // pull).
   EXPECT_LT(LogQ(kQ.conjugate() * last->state.q_enu_body()).norm(), 4e-3);
   EXPECT_LT((last->state.v_enu_mps() - v).norm(), 0.05);
   EXPECT_GT(last->matches, 100);
   EXPECT_GE(est.stats().marginalisations, 2);
   EXPECT_EQ(est.stats().imu_only_frames, 0);
+}
+
+// A bus (12 x 2.5 x 3.5 m) drives past 2.5 m beside the LiDAR, against the car's direction
+// at 6 m/s: up to a third of the returns sit on it, and its front and back faces move against
+// the room. Huber (bounded influence) lets the whole bus pull: measured 0.69 m of error after
+// 2.5 s; Cauchy (redescending) keeps 0.071 m (without the bus: below 0.03 m, the test above).
+double PositionErrorWithBus(RobustLoss loss) {
+  const Eigen::Vector3d v(2.0, 0.5, 0.0);
+  const Eigen::Vector3d v_bus = -6.0 * v.normalized();
+  const Eigen::Vector3d side = Eigen::Vector3d(-v.y(), v.x(), 0.0).normalized();
+  // The bus centre passes the car's t = 1.2 s position at t = 1.2 s, 2.5 m to the side.
+  const Eigen::Vector3d c = TruePosition(1.2, v) + 2.5 * side - v_bus * 1.2;
+  const MovingBox bus{c - Eigen::Vector3d(6.0, 1.25, 1.5), c + Eigen::Vector3d(6.0, 1.25, 2.0), v_bus};
+  LioOptions o = Options();
+  o.lidar_loss = loss;
+  LioEstimator est(o, Imu(3.0), kG, kWie);
+  est.Initialize(Init(v));
+  std::optional<LioFrame> last;
+  for (int i = 0; i < 25; ++i) {
+    auto f = est.ProcessSweep(Sweep(i, v, &bus));
+    if (!f) return 1e9;
+    last = f;
+  }
+  return (last->state.p_enu_m() - TruePosition(last->time - GpsTime::FromNs(kT0Ns), v)).norm();
+}
+
+TEST(LioEstimator, CauchyLossIgnoresABusThatDragsHuber) {
+  const double cauchy = PositionErrorWithBus(RobustLoss::kCauchy);
+  const double huber = PositionErrorWithBus(RobustLoss::kHuber);
+  EXPECT_LT(cauchy, 0.1);
+  EXPECT_GT(huber, 5.0 * cauchy) << "the bus no longer pulls Huber: the test lost its point";
 }
 
 TEST(LioEstimator, SkipsAndCountsBadInputWithoutCrashing) {

@@ -9,6 +9,7 @@ canyon_test(tdla_test
     cn0_template_test.cc
     pose_graph_test.cc
     cold_fix_gate_test.cc
+    code_reanchor_test.cc
   DEPS canyon_estimator canyon_core Ceres::ceres
 )
 canyon_test(tdla_evaluate_test

@@ -52,6 +52,49 @@ Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
   return ev.ok() ? ev->metrics : Metrics{};
 }
 
+// The highest satellite used in 40 epochs or more of a run that is never a master (a low one
+// has a code sigma of metres from its C/N0, and a few metres are no outlier for it).
+SatId HighestNonMaster(const fs::path& run, const std::set<SatId>& skip = {}) {
+  auto rows = ReadSatellitesCsv(run / "satellites.csv");
+  EXPECT_TRUE(rows.ok()) << rows.error().ToString();
+  std::map<SatId, int> used;
+  std::map<SatId, double> elevation;
+  std::set<SatId> masters;
+  for (const SatelliteRow& r : rows.ok() ? *rows : std::vector<SatelliteRow>{}) {
+    if (r.used) ++used[r.sat];
+    elevation[r.sat] = r.elevation_deg;
+    if (r.master[0]) masters.insert(*r.master[0]);
+  }
+  SatId victim;
+  double highest = -90.0;
+  for (const auto& [sat, n] : used) {
+    if (masters.count(sat) == 0 && skip.count(sat) == 0 && n >= 40 && elevation[sat] > highest) {
+      victim = sat, highest = elevation[sat];
+    }
+  }
+  EXPECT_GT(highest, 30.0);
+  return victim;
+}
+
+// DATASET/gnss/NAME: the rover RINEX with `metres` added to the victims' pseudoranges from the
+// 21st epoch on; returns that epoch's TOW (-1 when the file could not be made).
+double WithCodeBias(const fs::path& data, const std::set<SatId>& victims, double metres,
+                    const std::string& name) {
+  auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
+  EXPECT_TRUE(rover.ok()) << rover.error().ToString();
+  if (!rover.ok() || rover->epochs.size() < 21) return -1.0;
+  for (size_t k = 20; k < rover->epochs.size(); ++k) {
+    for (SatObservation& so : rover->epochs[k].sats) {
+      if (victims.count(so.sat) == 0) continue;
+      for (SignalObservation& sg : so.signals) {
+        if (sg.has_code()) sg.pseudorange_m += metres;
+      }
+    }
+  }
+  if (!WriteRinexObs304(*rover, (data / "gnss" / name).string()).ok()) return -1.0;
+  return rover->epochs[20].time.tow_s();
+}
+
 TEST(TdlaPipeline, ThreeDlaNeTracksTruthWithoutWrongFixes) {
   const fs::path data = SimulateShort(TempDir("data"));
   const fs::path out = TempDir("out");
@@ -137,38 +180,10 @@ TEST(TdlaPipeline, PseudorangeOutlierLeavesTheWindow) {
   const fs::path clean = TempDir("oclean");
   req.out = clean.string();
   ASSERT_TRUE(RunTdlaOnDataset(req).ok());
-  // The highest satellite used in 40 epochs or more that is never a master (a low one has a
-  // code sigma of metres from its C/N0, and 20 m is no outlier for it).
-  auto rows = ReadSatellitesCsv(clean / "satellites.csv");
-  ASSERT_TRUE(rows.ok()) << rows.error().ToString();
-  std::map<SatId, int> used;
-  std::map<SatId, double> elevation;
-  std::set<SatId> masters;
-  for (const SatelliteRow& r : *rows) {
-    if (r.used) ++used[r.sat];
-    elevation[r.sat] = r.elevation_deg;
-    if (r.master[0]) masters.insert(*r.master[0]);
-  }
-  SatId victim;
-  double highest = -90.0;
-  for (const auto& [sat, n] : used) {
-    if (masters.count(sat) == 0 && n >= 40 && elevation[sat] > highest) victim = sat, highest = elevation[sat];
-  }
-  ASSERT_GT(highest, 30.0);
-  auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
-  ASSERT_TRUE(rover.ok()) << rover.error().ToString();
-  const double t_fault = rover->epochs.at(20).time.tow_s();
-  for (size_t k = 20; k < rover->epochs.size(); ++k) {
-    for (SatObservation& so : rover->epochs[k].sats) {
-      if (so.sat != victim) continue;
-      for (SignalObservation& sg : so.signals) {
-        if (sg.has_code()) sg.pseudorange_m += 20.0;
-      }
-    }
-  }
-  const fs::path faulty = data / "gnss" / "rover_code_fault.obs";
-  ASSERT_TRUE(WriteRinexObs304(*rover, faulty.string()).ok());
-  req.rover = faulty.string();
+  const SatId victim = HighestNonMaster(clean);
+  const double t_fault = WithCodeBias(data, {victim}, 20.0, "rover_code_fault.obs");
+  ASSERT_GT(t_fault, 0.0);
+  req.rover = (data / "gnss" / "rover_code_fault.obs").string();
   auto used_after = [&](const fs::path& out, int* epochs) {
     auto r = ReadSatellitesCsv(out / "satellites.csv");
     EXPECT_TRUE(r.ok());
@@ -200,6 +215,42 @@ TEST(TdlaPipeline, PseudorangeOutlierLeavesTheWindow) {
   EXPECT_LT(m.err3d.max, 0.20);
   EXPECT_EQ(m.wrong_fixed_epochs, 0);
   for (const fs::path& d : {data, clean, on, off}) fs::remove_all(d);
+}
+
+// Reflected codes on line-of-sight satellites (urban_canyon_2: 5-15 m for seconds, the carrier
+// clean) pull a Huber window by their count; the Cauchy code loss (the default) lets them go.
+// Two high satellites +12 m from the 21st epoch on; no fix (ratio threshold out of reach), so
+// every epoch is the float solution. Measured 3D mean: 0.0135 m without the bias, 0.0145 m
+// with it under Cauchy, 0.0331 m under Huber (the same at +8 m: Huber's pull is bounded, not 0).
+TEST(TdlaPipeline, CauchyCodeLossResistsReflectedCodes) {
+  const fs::path data = SimulateShort(TempDir("mdata"));
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  const fs::path clean = TempDir("mclean");
+  req.out = clean.string();
+  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  const SatId a = HighestNonMaster(clean);
+  const SatId b = HighestNonMaster(clean, {a});
+  ASSERT_GT(WithCodeBias(data, {a, b}, 12.0, "rover_multipath.obs"), 0.0);
+  req.window.ratio_threshold = 1e9;  // no fix: the float solution alone
+  auto float_error = [&](const std::string& rover, lio::RobustLoss l) {
+    const fs::path out = TempDir(std::string("m") + lio::RobustLossName(l));
+    req.rover = rover;
+    req.out = out.string();
+    req.window.code_loss = l;
+    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    const double e = EvaluateRun(out, data).err3d.mean;
+    fs::remove_all(out);
+    return e;
+  };
+  const double clean_err = float_error("", lio::RobustLoss::kCauchy);
+  const std::string bad = (data / "gnss" / "rover_multipath.obs").string();
+  const double cauchy = float_error(bad, lio::RobustLoss::kCauchy);
+  const double huber = float_error(bad, lio::RobustLoss::kHuber);
+  EXPECT_LT(cauchy, 1.3 * clean_err);
+  EXPECT_GT(huber, 1.8 * clean_err);
+  for (const fs::path& d : {data, clean}) fs::remove_all(d);
 }
 
 TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
