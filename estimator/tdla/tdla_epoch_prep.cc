@@ -36,6 +36,9 @@ void TdlaWindow::Impl::ReanchorOnCode(
       r.cost.reset(CreateMapOffsetRandomWalkFactor(std::max(d->norm(), 1.0)));
     }
   }
+  // The carrier chains carry ambiguities that absorbed the lost track: they restart here (the
+  // epoch's carrier pairs below open new ones at the shifted antenna).
+  last_amb.clear();
   ++st->code_reanchors;
 }
 

@@ -234,8 +234,10 @@ struct TdlaWindow::Impl {
 
   std::unique_ptr<Epoch> Prepare(const lio::WindowFrame& kf, const lio::WindowFrame& c,
                                  double* offset, const GnssEpochInput& in, TdlaStats* st);
-  // Most DD codes beyond the innovation gate: the frame's map offset moves to what they say
-  // (code_reanchor.h) and its random walk from the previous frame is loosened to the jump.
+  // A third or more of the DD codes beyond the innovation gate, at 3 epochs in a row, and a
+  // consistent shift: the frame's map offset moves to what the codes say (code_reanchor.h),
+  // its random walk from the previous frame is loosened to the jump and the ambiguity chains
+  // restart (their constancy factors would pull the jump back).
   void ReanchorOnCode(const std::vector<std::pair<DdPair, DdCodeMeasurement>>& codes,
                       const lio::WindowFrame& kf, const lio::WindowFrame& c, double* offset,
                       const GnssEpochInput& in, TdlaStats* st);
