@@ -311,8 +311,9 @@ void RegisterEstimateCommand(CommandRegistry& r) {
       ->check(CLI::IsMember({"lio", "fixed", "nlos"}))
       ->capture_default_str();
   app->add_option("--lidar-loss", a->lidar_loss,
-                  "lio, lc, 3dla*: robust loss of the LiDAR point-to-plane factors (cauchy "
-                  "redescends: a passing bus is dropped, not just bounded)")
+                  "lio, lc, 3dla*: robust loss of the LiDAR point-to-plane factors in the last "
+                  "registration round, Huber before it (cauchy redescends: a passing bus is "
+                  "dropped, not just bounded)")
       ->check(CLI::IsMember({"huber", "cauchy"}))
       ->capture_default_str();
   app->add_option("--code-loss", a->code_loss,

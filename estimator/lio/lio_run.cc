@@ -152,6 +152,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
                   {"keyframe_interval_s", opt.keyframe_interval_s},
                   {"max_factor_features", opt.max_factor_features}, {"lidar_sigma_m", opt.lidar_sigma_m},
                   {"lidar_loss", RobustLossName(opt.lidar_loss)},
+                  {"coarse_rounds_huber", opt.coarse_rounds_huber},
                   {"registration_rounds", opt.registration_rounds},
                   {"earth_rotation", opt.earth_rotation}};
   j["sweep_files"] = files.size();

@@ -54,8 +54,9 @@ struct TdlaWindowOptions {
   bool use_doppler = true;
   double elevation_mask_deg = 15.0;
   double max_code_innovation_m = 30.0;  // DD code at the prediction beyond this: dropped
-  // Most DD codes of an epoch (>= 5) beyond that gate: the window, not the satellites, is off
-  // (the LIO lost track); the map offset is re-anchored on the codes (code_reanchor.h).
+  // A third or more of an epoch's DD codes (7 at least) beyond that gate and a consistent
+  // shift at 3 epochs in a row: the window, not the satellites, is off (the LIO lost track);
+  // the map offset is re-anchored on the codes (code_reanchor.h).
   bool code_reanchor = true;
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
   int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
