@@ -6,11 +6,9 @@
 
 namespace canyon::tdla {
 
-void TdlaWindow::Impl::ReanchorOnCode(
-    const std::vector<std::pair<DdPair, DdCodeMeasurement>>& codes, const lio::WindowFrame& kf,
-    const lio::WindowFrame& c, double* offset, const GnssEpochInput& in, TdlaStats* st) {
-  std::vector<DdCodeMeasurement> ms;
-  for (const auto& pm : codes) ms.push_back(pm.second);
+void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
+                                      const lio::WindowFrame& kf, const lio::WindowFrame& c,
+                                      double* offset, const GnssEpochInput& in, TdlaStats* st) {
   CodeReanchorOptions ro;
   ro.gate_m = o.max_code_innovation_m;
   ro.min_pairs = std::max(ro.min_pairs, o.min_epoch_code_pairs);
@@ -213,8 +211,9 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   }
   auto mark_used = [&](int i) { ep->sats[rec[e.obs[i].sat]].used = true; };
   // DD code.
-  std::vector<std::pair<DdPair, DdCodeMeasurement>> codes;
-  for (const DdPair& p : FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps)) {
+  const std::vector<DdPair> code_pairs = FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps);
+  std::vector<DdCodeMeasurement> codes;
+  for (const DdPair& p : code_pairs) {
     const SdObservation& s = e.obs[p.sat];
     const SdObservation& w = e.obs[p.master];
     DdCodeMeasurement m;
@@ -223,10 +222,12 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     m.w = dsat[p.master];
     m.dd_code_m = s.sd_code_m() - w.sd_code_m();
     m.sigma_m = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], 1.0).code_m;
-    codes.emplace_back(p, m);
+    codes.push_back(m);
   }
   if (ep->offset != nullptr && o.code_reanchor) ReanchorOnCode(codes, kf, c, ep->offset, in, st);
-  for (const auto& [p, m] : codes) {
+  for (size_t k = 0; k < codes.size(); ++k) {
+    const DdPair& p = code_pairs[k];
+    const DdCodeMeasurement& m = codes[k];
     const double v = DdCodeResidual(m, kf.pose, c.pose, ep->offset) * m.sigma_m;
     if (!std::isfinite(v) || std::abs(v) > o.max_code_innovation_m) {
       ++st->code_gated;

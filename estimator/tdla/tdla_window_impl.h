@@ -238,9 +238,9 @@ struct TdlaWindow::Impl {
   // consistent shift: the frame's map offset moves to what the codes say (code_reanchor.h),
   // its random walk from the previous frame is loosened to the jump and the ambiguity chains
   // restart (their constancy factors would pull the jump back).
-  void ReanchorOnCode(const std::vector<std::pair<DdPair, DdCodeMeasurement>>& codes,
-                      const lio::WindowFrame& kf, const lio::WindowFrame& c, double* offset,
-                      const GnssEpochInput& in, TdlaStats* st);
+  void ReanchorOnCode(const std::vector<DdCodeMeasurement>& codes, const lio::WindowFrame& kf,
+                      const lio::WindowFrame& c, double* offset, const GnssEpochInput& in,
+                      TdlaStats* st);
   static constexpr int kReanchorConfirmEpochs = 3;
   int reanchor_votes = 0;  // epochs in a row whose codes wanted (about) reanchor_target
   Eigen::Vector3d reanchor_target = Eigen::Vector3d::Zero();

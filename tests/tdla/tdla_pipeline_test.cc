@@ -52,6 +52,24 @@ Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
   return ev.ok() ? ev->metrics : Metrics{};
 }
 
+// A short simulated dataset and a 3dla-ne run on it with the clean RINEX (TempDir(prefix +
+// "data"), TempDir(prefix + "clean")); req stays set up for the faulted runs after it.
+struct CleanRun {
+  fs::path data, clean;
+  TdlaRunRequest req;
+  bool ok = false;
+};
+CleanRun SimulateAndRunClean(const std::string& prefix) {
+  CleanRun r;
+  r.data = SimulateShort(TempDir(prefix + "data"));
+  r.req.method = "3dla-ne";
+  r.req.dataset = r.data.string();
+  r.clean = TempDir(prefix + "clean");
+  r.req.out = r.clean.string();
+  r.ok = RunTdlaOnDataset(r.req).ok();
+  return r;
+}
+
 // The highest satellite used in 40 epochs or more of a run that is never a master (a low one
 // has a code sigma of metres from its C/N0, and a few metres are no outlier for it).
 SatId HighestNonMaster(const fs::path& run, const std::set<SatId>& skip = {}) {
@@ -173,13 +191,10 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
 // fixed solution keeps to the truth. Without the check (max_code_residual_sigma = 0, the
 // default) the satellite stays in every epoch.
 TEST(TdlaPipeline, PseudorangeOutlierLeavesTheWindow) {
-  const fs::path data = SimulateShort(TempDir("odata"));
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
-  const fs::path clean = TempDir("oclean");
-  req.out = clean.string();
-  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  CleanRun run = SimulateAndRunClean("o");
+  const fs::path &data = run.data, &clean = run.clean;
+  TdlaRunRequest& req = run.req;
+  ASSERT_TRUE(run.ok);
   const SatId victim = HighestNonMaster(clean);
   const double t_fault = WithCodeBias(data, {victim}, 20.0, "rover_code_fault.obs");
   ASSERT_GT(t_fault, 0.0);
@@ -223,13 +238,10 @@ TEST(TdlaPipeline, PseudorangeOutlierLeavesTheWindow) {
 // every epoch is the float solution. Measured 3D mean: 0.0135 m without the bias, 0.0145 m
 // with it under Cauchy, 0.0331 m under Huber (the same at +8 m: Huber's pull is bounded, not 0).
 TEST(TdlaPipeline, CauchyCodeLossResistsReflectedCodes) {
-  const fs::path data = SimulateShort(TempDir("mdata"));
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
-  const fs::path clean = TempDir("mclean");
-  req.out = clean.string();
-  ASSERT_TRUE(RunTdlaOnDataset(req).ok());
+  CleanRun run = SimulateAndRunClean("m");
+  const fs::path &data = run.data, &clean = run.clean;
+  TdlaRunRequest& req = run.req;
+  ASSERT_TRUE(run.ok);
   const SatId a = HighestNonMaster(clean);
   const SatId b = HighestNonMaster(clean, {a});
   ASSERT_GT(WithCodeBias(data, {a, b}, 12.0, "rover_multipath.obs"), 0.0);
