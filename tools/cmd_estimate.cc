@@ -56,6 +56,7 @@ struct EstimateArgs {
   std::string vs_map = "fixed";        // 3dla*: --vs-map
   std::string lidar_loss = "cauchy";   // lio, lc, 3dla*: --lidar-loss
   std::string code_loss = "cauchy";    // 3dla*: --code-loss
+  std::string partial_fix = "on";      // 3dla*: --partial-fix
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -180,7 +181,7 @@ int RunEstimate(EstimateArgs a) {
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
                             a.doppler_ratio, a.map_offset, a.code_outlier_sigma,
                             a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map, a.lidar_loss,
-                            a.code_loss});
+                            a.code_loss, a.partial_fix});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -319,6 +320,11 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--code-loss", a->code_loss,
                   "3dla*: robust loss of the DD code factors, scale 1 sigma")
       ->check(CLI::IsMember({"huber", "cauchy"}))
+      ->capture_default_str();
+  app->add_option("--partial-fix", a->partial_fix,
+                  "3dla*: on = when all fixable pairs fail the ratio / ADOP tests, the pairs "
+                  "with the largest variance leave until the rest passes")
+      ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

@@ -205,6 +205,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.vs.map = *tdla::VsMapFromName(in.vs_map);  // checked in RunTdlaEstimate
   req.lidar_loss = *lio::RobustLossFromName(in.lidar_loss);  // checked in RunTdlaEstimate
   req.window.code_loss = *lio::RobustLossFromName(in.code_loss);
+  req.window.partial_fix = in.partial_fix == "on";
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -232,6 +233,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
     return ReportError(BadInput("--lidar-loss and --code-loss must be 'huber' or 'cauchy'"));
   }
   if (in.pcm_window < 1) return ReportError(BadInput("--pcm-window must be >= 1 keyframe"));
+  if (in.partial_fix != "on" && in.partial_fix != "off") {
+    return ReportError(BadInput("--partial-fix must be 'on' or 'off'"));
+  }
   if (in.map_offset != "on" && in.map_offset != "off") {
     return ReportError(BadInput("--map-offset must be 'on' or 'off'"));
   }

@@ -41,6 +41,7 @@ struct TdlaEstimateInputs {
   std::string vs_map = "fixed";  // --vs-map fixed | lio | nlos: where the VS planes come from
   std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy (the LIO's point-to-plane)
   std::string code_loss = "cauchy";   // --code-loss huber | cauchy (3dla*: DD code)
+  std::string partial_fix = "on";     // --partial-fix on | off (3dla*)
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -12,6 +12,16 @@ int DdGroup(GnssSystem system, bool qzss_with_gps) {
 
 std::vector<DdPair> FormDdPairs(const std::vector<SdObservation>& obs,
                                 const std::vector<bool>& usable, bool qzss_with_gps) {
+  return FormDdPairs(obs, usable, qzss_with_gps, {}, 0.0);
+}
+
+std::vector<DdPair> FormDdPairs(const std::vector<SdObservation>& obs,
+                                const std::vector<bool>& usable, bool qzss_with_gps,
+                                const std::vector<bool>& preferred, double hysteresis_rad) {
+  auto rank = [&](int i) {
+    const bool p = i < static_cast<int>(preferred.size()) && preferred[i];
+    return obs[i].elevation_rad + (p ? hysteresis_rad : 0.0);
+  };
   // (group, frequency) -> member indices, in index order.
   std::map<std::pair<int, int>, std::vector<int>> groups;
   for (int i = 0; i < static_cast<int>(obs.size()); ++i) {
@@ -23,7 +33,7 @@ std::vector<DdPair> FormDdPairs(const std::vector<SdObservation>& obs,
     if (members.size() < 2) continue;
     int master = members.front();
     for (int i : members) {
-      if (obs[i].elevation_rad > obs[master].elevation_rad) master = i;
+      if (rank(i) > rank(master)) master = i;
     }
     for (int i : members) {
       if (i != master) pairs.push_back({i, master});

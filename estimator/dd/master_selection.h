@@ -25,6 +25,14 @@ int DdGroup(GnssSystem system, bool qzss_with_gps);
 std::vector<DdPair> FormDdPairs(const std::vector<SdObservation>& obs,
                                 const std::vector<bool>& usable, bool qzss_with_gps);
 
+// The same with a sticky master: a usable observation with preferred[i] (the group's previous
+// master) counts hysteresis_rad higher in the choice, so it stays the master until it is lost
+// or another one is more than that higher. Estimators that keep one ambiguity state per DD
+// pair lose every chain of a group when its master changes.
+std::vector<DdPair> FormDdPairs(const std::vector<SdObservation>& obs,
+                                const std::vector<bool>& usable, bool qzss_with_gps,
+                                const std::vector<bool>& preferred, double hysteresis_rad);
+
 // Index of the master of each observation (-1 when it is in no pair; a master maps to itself).
 std::vector<int> MasterOf(const std::vector<DdPair>& pairs, int num_obs);
 

@@ -40,6 +40,36 @@ void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
   ++st->code_reanchors;
 }
 
+TdlaWindow::Impl::MasterChange TdlaWindow::Impl::FindMasterChange(const AmbKey& key,
+                                                                  GpsTime t) const {
+  const auto [sat, master, freq] = key;
+  MasterChange best;
+  GpsTime best_t;
+  auto fresh = [&](const Last& l) { return t - l.t <= o.max_link_gap_s; };
+  // The chains (master, m) of the new master against an old master m, in key order.
+  for (auto it = last_amb.lower_bound({master, -1, -1});
+       it != last_amb.end() && std::get<0>(it->first) == master; ++it) {
+    const int old_master = std::get<1>(it->first);
+    if (std::get<2>(it->first) != freq || old_master == master || !fresh(it->second)) continue;
+    const Last* via_s = nullptr;
+    if (old_master != sat) {  // else s is the old master: N(s, m) = 0
+      auto s = last_amb.find({sat, old_master, freq});
+      if (s == last_amb.end() || !fresh(s->second)) continue;
+      via_s = &s->second;
+    }
+    const GpsTime older = via_s && via_s->t < it->second.t ? via_s->t : it->second.t;
+    if (best.via_w != nullptr && !(older > best_t)) continue;  // the most recent pair of chains
+    best_t = older;
+    best.via_w = it->second.amb;
+    best.via_s = via_s ? via_s->amb : nullptr;
+    auto held = [](const Amb* x) { return x->held || x->on_held_chain; };
+    best.held = held(best.via_w) && (!via_s || held(best.via_s));
+    best.chain_start = best.via_w->chain_start;
+    if (via_s && best.via_s->chain_start > best.chain_start) best.chain_start = best.via_s->chain_start;
+  }
+  return best;
+}
+
 std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
                                                  const lio::WindowFrame& c, double* offset,
                                                  const GnssEpochInput& in, TdlaStats* st) {
@@ -210,8 +240,13 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     var_sd[i] = SdCodeVarianceM2(o.weights, rover_sig[i], {e.base_elevation_rad[i], Cn0Of(*in.base, s)});
   }
   auto mark_used = [&](int i) { ep->sats[rec[e.obs[i].sat]].used = true; };
-  // DD code.
-  const std::vector<DdPair> code_pairs = FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps);
+  // DD code (the carrier's masters first: sticky_master).
+  std::vector<bool> sticky_master(n, false);
+  for (int i = 0; i < n; ++i) {
+    sticky_master[i] = carrier_masters.count({e.obs[i].sat.Index(), e.obs[i].frequency}) != 0;
+  }
+  const std::vector<DdPair> code_pairs =
+      FormDdPairs(e.obs, usable_code, rtk.qzss_with_gps, sticky_master, o.master_hysteresis_deg * kDegToRad);
   std::vector<DdCodeMeasurement> codes;
   for (const DdPair& p : code_pairs) {
     const SdObservation& s = e.obs[p.sat];
@@ -250,7 +285,13 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     mark_used(p.master);
   }
   // DD carrier with one ambiguity block per pair, linked to the previous kept epoch.
-  for (const DdPair& p : FormDdPairs(e.obs, usable_phase, rtk.qzss_with_gps)) {
+  const std::vector<DdPair> carrier_pairs =
+      FormDdPairs(e.obs, usable_phase, rtk.qzss_with_gps, sticky_master, o.master_hysteresis_deg * kDegToRad);
+  carrier_masters.clear();
+  for (const DdPair& p : carrier_pairs) {
+    carrier_masters.insert({e.obs[p.master].sat.Index(), e.obs[p.master].frequency});
+  }
+  for (const DdPair& p : carrier_pairs) {
     const SdObservation& s = e.obs[p.sat];
     const SdObservation& w = e.obs[p.master];
     if (std::abs(s.wavelength_m - w.wavelength_m) > 1e-9) continue;
@@ -278,9 +319,19 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     const DdSigmas sig = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], s.wavelength_m);
     m.sigma_m = sig.phase_m;
     auto last = last_amb.find(a->key);
-    const bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s &&
-                      !slip[p.sat] && !slip[p.master];
-    a->value = link ? last->second.amb->value : DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
+    const bool no_slip = !slip[p.sat] && !slip[p.master];
+    const bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s && no_slip;
+    // A new master: the pair continues the chains of (s, m) and (w, m) of the old master m.
+    const MasterChange change = link || !no_slip || !o.bridge_master_changes
+                                    ? MasterChange{}
+                                    : FindMasterChange(a->key, ep->t);
+    if (link) {
+      a->value = last->second.amb->value;
+    } else if (change.via_w != nullptr) {
+      a->value = (change.via_s ? change.via_s->value : 0.0) - change.via_w->value;
+    } else {
+      a->value = DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
+    }
     Residual r;
     if (ep->offset != nullptr) {
       r.cost.reset(CreateDdCarrierFactorWithOffset(m));
@@ -295,11 +346,23 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     a->chain_start = link ? last->second.amb->chain_start : ep->t;
     if (link) {
       a->linked_to = last->second.amb;
+      a->on_held_chain = a->linked_to->held || a->linked_to->on_held_chain;
       Residual l;
       l.loss = &phase_huber;
       l.cost.reset(CreateAmbiguityFactor(sig.ambiguity_cycles));
       l.blocks = {&a->value, &last->second.amb->value};
       ep->res.push_back(std::move(l));
+    } else if (change.via_w != nullptr) {
+      a->chain_start = change.chain_start;
+      a->on_held_chain = change.held;
+      Residual l;
+      l.loss = &phase_huber;
+      // Two links' worth of change (the difference of two chains).
+      l.cost.reset(CreateMasterChangeFactor(std::sqrt(2.0) * sig.ambiguity_cycles, change.via_s != nullptr));
+      l.blocks = change.via_s ? std::vector<double*>{&a->value, &change.via_s->value, &change.via_w->value}
+                              : std::vector<double*>{&a->value, &change.via_w->value};
+      ep->res.push_back(std::move(l));
+      ++st->master_changes;
     }
     RtkSatRecord& rs = ep->sats[rec[s.sat]];
     rs.master[s.frequency] = w.sat;
@@ -351,7 +414,10 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   }
   if (ep->code_pairs < o.min_epoch_code_pairs) {
     // Too few satellites to see an outlier among them: with the map offset free to follow
-    // them, one reflected code would move the solution. The epoch is left to the LIO.
+    // them, one reflected code would move the solution. The epoch is left to the LIO (also its
+    // carriers: with so few signals neither the slip test nor the outlier test can judge
+    // them, and keeping the continuing chains' carriers through such epochs drove
+    // urban_canyon_2 seed 3 tens of metres off, session 10).
     ep->res.clear();
     ep->ambs.clear();
     ep->has_drift = false;

@@ -173,8 +173,38 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   // The ratio test alone passes weak models (few ambiguities, ADOP near a cycle after an
   // outage): a fix also needs the ADOP below max_adop_cycles and the bootstrapped success rate
   // (Teunissen 1998) at least min_success_rate.
-  if (fix->fixed && (fix->success_rate_bootstrap < o.min_success_rate ||
-                     fix->adop_cycles > o.max_adop_cycles)) {
+  auto passes = [&](const WindowFix& f) {
+    return f.fixed && f.success_rate_bootstrap >= o.min_success_rate &&
+           f.adop_cycles <= o.max_adop_cycles;
+  };
+  // Partial fixing: when the whole set fails, the pairs with the largest variance (new chains,
+  // low satellites) leave until the rest passes the same tests (window_ambiguity.h); only a
+  // warm subset (min_fix_ambiguities of it on held chains) is taken: a cold subset of a
+  // biased float fixed wrong integers on urban_canyon_2 (docs/tdla.md).
+  if (!passes(*fix) && o.partial_fix && fix->attempted) {
+    std::vector<int> keep = PartialFixSubset(fix->Q, a, lambda_options, o.max_adop_cycles,
+                                             o.min_success_rate, o.min_fix_ambiguities);
+    int held = 0;
+    for (int k : keep) held += fixable[k]->on_held_chain ? 1 : 0;
+    if (held < o.min_fix_ambiguities) keep.clear();
+    if (!keep.empty()) {
+      std::vector<Amb*> sub;
+      std::vector<int> sub_cols;
+      Eigen::VectorXd sub_a(static_cast<int>(keep.size()));
+      for (size_t k = 0; k < keep.size(); ++k) {
+        sub.push_back(fixable[keep[k]]);
+        sub_cols.push_back(amb_cols[keep[k]]);
+        sub_a(static_cast<int>(k)) = a(keep[k]);
+      }
+      Result<WindowFix> pf = FixWindowAmbiguities(H, sub_cols, sub_a, lambda_options, o.min_fix_ambiguities);
+      if (pf && passes(*pf)) {
+        fix = std::move(pf);
+        fixable = std::move(sub);
+        ++st->partial_fixes;
+      }
+    }
+  }
+  if (fix->fixed && !passes(*fix)) {
     ++st->fixes_rejected;
     return;
   }
@@ -213,7 +243,7 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   for (size_t k = 0; k < fixable.size(); ++k) {
     const Amb& am = *fixable[k];
     candidate.push_back({am.key, fix->integers(static_cast<int>(k)),
-                         am.linked_to != nullptr && am.linked_to->held});
+                         am.on_held_chain});
   }
   if (!cold_gate.Accept(candidate, fix->adop_cycles, ep->t)) {
     ++st->cold_fixes_waiting;

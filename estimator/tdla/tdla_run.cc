@@ -221,6 +221,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},
                   {"min_fix_ambiguities", wopt.min_fix_ambiguities},
+                  {"partial_fix", wopt.partial_fix},
                   {"max_code_residual_sigma", wopt.max_code_residual_sigma},
                   {"cold_fix_confirm_epochs", wopt.cold_fix_confirm_epochs},
                   {"cold_fix_max_adop_cycles", wopt.cold_fix_max_adop_cycles}};
@@ -239,6 +240,8 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"code_outliers", ts.code_outliers}, {"code_reanchors", ts.code_reanchors},
                {"vs_candidates", ts.vs_candidates}, {"vs_factors", ts.vs_factors},
                {"cold_fixes_waiting", ts.cold_fixes_waiting},
+               {"partial_fixes", ts.partial_fixes},
+               {"master_changes_bridged", ts.master_changes},
                {"graph_optimisations", ts.graph_optimisations}};
   j["warnings"] = {{"unreadable_sweeps", unreadable}, {"empty_sweeps", ls.skipped_empty_sweeps},
                    {"nan_points_dropped", ls.nan_points_dropped},

@@ -60,6 +60,15 @@ struct TdlaWindowOptions {
   bool code_reanchor = true;
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
   int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
+  // Partial fixing: when the whole fixable set fails the tests below, the pairs with the
+  // largest variance leave one by one (window_ambiguity.h PartialFixSubset).
+  bool partial_fix = true;
+  // The carrier master of a group stays while usable unless another satellite is this much
+  // higher (a new master restarts every ambiguity chain of its group).
+  double master_hysteresis_deg = 10.0;
+  // When the master is lost anyway, a pair (s, w) of the new master w continues the chains of
+  // (s, m) and (w, m) of the old master m: N_s,w = N_s,m - N_w,m (ambiguity_factor.h).
+  bool bridge_master_changes = true;
   double ratio_threshold = 3.0;
   double min_success_rate = 0.0;  // bootstrapped success rate a fix needs beside the ratio
   double max_adop_cycles = 0.5;   // and the ADOP of its ambiguities at most this
@@ -130,7 +139,8 @@ struct TdlaStats {
   int epochs = 0, epochs_attached = 0, epochs_without_base = 0, epochs_few_sats = 0;
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
-      code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0;
+      code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0,
+      partial_fixes = 0, master_changes = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

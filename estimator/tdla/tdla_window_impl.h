@@ -80,6 +80,9 @@ struct Amb {
   Amb* linked_to = nullptr;     // the previous kept epoch's block of the same pair (15)
   GpsTime chain_start;          // the epoch this unbroken chain of (15) links began
   bool held = false;            // a fix-and-hold prior is on this block
+  // Its chain holds a fix-and-hold prior upstream: linked, unbroken, to a held block (at a
+  // master change: both chains it continues).
+  bool on_held_chain = false;
   DdCarrierMeasurement m;
 };
 
@@ -172,6 +175,9 @@ struct TdlaWindow::Impl {
     int64_t frame;
   };
   std::map<AmbKey, Last> last_amb;
+  // (satellite index, frequency) of the last epoch's carrier masters: they stay masters while
+  // usable (a new master would restart every chain of its group).
+  std::set<std::pair<int, int>> carrier_masters;
   // Signals (satellite index x 4 + frequency) with a slip since the last keyframe: the
   // ambiguity chain links keyframe to keyframe, so a slip flagged at an epoch of a dropped
   // frame must still break the link of the next kept one.
@@ -234,6 +240,16 @@ struct TdlaWindow::Impl {
 
   std::unique_ptr<Epoch> Prepare(const lio::WindowFrame& kf, const lio::WindowFrame& c,
                                  double* offset, const GnssEpochInput& in, TdlaStats* st);
+  // A pair (s, w) without a chain of its own, w a new master: the last kept blocks of (s, m)
+  // and (w, m) for an old master m (via_s null when s is m), both within max_link_gap_s;
+  // via_w null when there are none.
+  struct MasterChange {
+    Amb* via_s = nullptr;
+    Amb* via_w = nullptr;
+    bool held = false;
+    GpsTime chain_start;
+  };
+  MasterChange FindMasterChange(const AmbKey& key, GpsTime t) const;
   // A third or more of the DD codes beyond the innovation gate, at 3 epochs in a row, and a
   // consistent shift: the frame's map offset moves to what the codes say (code_reanchor.h),
   // its random walk from the previous frame is loosened to the jump and the ambiguity chains

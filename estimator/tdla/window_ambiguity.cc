@@ -1,6 +1,8 @@
 #include "estimator/tdla/window_ambiguity.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <Eigen/Cholesky>
 
@@ -82,6 +84,7 @@ Result<WindowFix> FixWindowAmbiguities(const Eigen::MatrixXd& H, const std::vect
   Result<Eigen::MatrixXd> Q = AmbiguityCovariance(H, amb);
   if (!Q) return Q.error();
   out.attempted = true;
+  out.Q = *Q;
   Result<double> adop = AdopOf(*Q);
   if (adop) out.adop_cycles = *adop;
   Result<lambda::LambdaResult> lam = lambda::SolveLambda(a_float, *Q, options);
@@ -95,6 +98,33 @@ Result<WindowFix> FixWindowAmbiguities(const Eigen::MatrixXd& H, const std::vect
     out.dx = -Eigen::LDLT<Eigen::MatrixXd>(s->Hxx).solve(s->Hxn * db);
   }
   return out;
+}
+
+std::vector<int> PartialFixSubset(const Eigen::MatrixXd& Q, const Eigen::VectorXd& a_float,
+                                  const lambda::LambdaOptions& options, double max_adop_cycles,
+                                  double min_success_rate, int min_ambiguities) {
+  const int n = static_cast<int>(a_float.size());
+  if (Q.rows() != n || Q.cols() != n) return {};
+  // Largest variance first; ties by index (determinism).
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) { return Q(i, i) > Q(j, j); });
+  for (int dropped = 1; n - dropped >= std::max(min_ambiguities, 1); ++dropped) {
+    std::vector<int> keep(order.begin() + dropped, order.end());
+    std::sort(keep.begin(), keep.end());
+    const int m = static_cast<int>(keep.size());
+    Eigen::MatrixXd Qs(m, m);
+    Eigen::VectorXd as(m);
+    for (int r = 0; r < m; ++r) {
+      as(r) = a_float(keep[r]);
+      for (int c = 0; c < m; ++c) Qs(r, c) = Q(keep[r], keep[c]);
+    }
+    Result<double> adop = AdopOf(Qs);
+    if (!adop || *adop > max_adop_cycles) continue;
+    Result<lambda::LambdaResult> lam = lambda::SolveLambda(as, Qs, options);
+    if (lam && lam->ratio_passed && lam->success_rate_bootstrap >= min_success_rate) return keep;
+  }
+  return {};
 }
 
 }  // namespace canyon::tdla

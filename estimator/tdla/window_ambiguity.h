@@ -41,11 +41,24 @@ struct WindowFix {
   lambda::IntVector integers;  // per ambiguity column, in the order of `amb`
   Eigen::VectorXd dx;          // correction of the non-ambiguity columns (ascending index)
   std::vector<int> x_columns;  // those columns
+  Eigen::MatrixXd Q;           // Q_nn of the ambiguity columns (when attempted)
 };
 
 // LAMBDA on a_float (the current values of the ambiguity columns) with Q_nn from H.
 Result<WindowFix> FixWindowAmbiguities(const Eigen::MatrixXd& H, const std::vector<int>& amb,
                                        const Eigen::VectorXd& a_float,
                                        const lambda::LambdaOptions& options, int min_ambiguities = 2);
+
+// Partial fixing in the original ambiguities (our addition, docs/tdla.md "Partial fixing"):
+// when the whole set fails, the ambiguity with the largest marginal variance leaves, one at a
+// time, until LAMBDA on the rest (a subset's covariance is its block of Q) passes the ratio
+// test with an ADOP of at most max_adop_cycles and a bootstrapped success rate of at least
+// min_success_rate, keeping min_ambiguities at least. Returns the kept indices into a_float
+// (ascending), empty when no subset passes. Teunissen, Joosten & Tiberius (1999) fix by
+// success rate in the decorrelated order instead; in the original order a subset is whole
+// satellite pairs, which fix and hold can carry on.
+std::vector<int> PartialFixSubset(const Eigen::MatrixXd& Q, const Eigen::VectorXd& a_float,
+                                  const lambda::LambdaOptions& options, double max_adop_cycles,
+                                  double min_success_rate, int min_ambiguities);
 
 }  // namespace canyon::tdla

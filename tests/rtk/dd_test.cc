@@ -67,6 +67,28 @@ TEST(MasterSelection, HighestElevationPerSystemAndFrequency) {
   EXPECT_EQ(master[2], 7);
 }
 
+TEST(MasterSelection, StickyMasterStaysUntilLost) {
+  std::vector<SdObservation> obs = {Obs(GnssSystem::kGps, 1, 0, 30), Obs(GnssSystem::kGps, 2, 0, 70),
+                                    Obs(GnssSystem::kGps, 3, 0, 50), Obs(GnssSystem::kBeidou, 6, 0, 20),
+                                    Obs(GnssSystem::kBeidou, 7, 0, 80)};
+  std::vector<bool> usable(obs.size(), true), preferred(obs.size(), false);
+  preferred[2] = true;  // G03 was the GPS master: it stays, G02 is only 20 deg higher
+  preferred[3] = true;  // C06 (20 deg) loses to C07 (80 deg): more than 25 deg higher
+  auto master = MasterOf(FormDdPairs(obs, usable, false, preferred, 25 * kDegToRadTest), static_cast<int>(obs.size()));
+  EXPECT_EQ(master[0], 2);
+  EXPECT_EQ(master[1], 2);
+  EXPECT_EQ(master[3], 4);
+  usable[2] = false;  // the sticky master lost: the highest usable one takes over
+  master = MasterOf(FormDdPairs(obs, usable, false, preferred, 25 * kDegToRadTest), static_cast<int>(obs.size()));
+  EXPECT_EQ(master[0], 1);
+  EXPECT_EQ(master[2], -1);
+  // No preference: the plain rule.
+  master = MasterOf(FormDdPairs(obs, std::vector<bool>(obs.size(), true), false, {}, 25 * kDegToRadTest),
+                    static_cast<int>(obs.size()));
+  EXPECT_EQ(master[0], 1);
+  EXPECT_EQ(master[3], 4);
+}
+
 TEST(DdResidual, BracketedGeometryClosedForm) {
   SdObservation s, w;
   s.range_rover_m = 21e6 + 10.0;

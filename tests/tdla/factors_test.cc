@@ -267,6 +267,27 @@ TEST(AmbiguityFactor, ResidualAndJacobian) {
   EXPECT_LT(err, 1e-6);
 }
 
+TEST(AmbiguityFactor, MasterChangeIsTheDifferenceOfTheOldMastersChains) {
+  // SD ambiguities (cycles): s 5, old master m 2, new master w 9. N(s,m) = 3, N(w,m) = 7,
+  // N(s,w) = -4 = N(s,m) - N(w,m); N(m,w) = -7 = -N(w,m).
+  std::unique_ptr<ceres::CostFunction> c(CreateMasterChangeFactor(0.1, true));
+  double n_sw = -4.0, n_sm = 3.0, n_wm = 7.0;
+  double r = 1.0;
+  double* blocks[3] = {&n_sw, &n_sm, &n_wm};
+  ASSERT_TRUE(c->Evaluate(blocks, &r, nullptr));
+  EXPECT_NEAR(r, 0.0, 1e-12);
+  n_sw = -3.9;
+  ASSERT_TRUE(c->Evaluate(blocks, &r, nullptr));
+  EXPECT_NEAR(r, 1.0, 1e-9);
+  EXPECT_LT(test::MaxJacobianError(*c, {&n_sw, &n_sm, &n_wm}, [&] { return (n_sw - n_sm + n_wm) / 0.1; }), 1e-6);
+  std::unique_ptr<ceres::CostFunction> old_master(CreateMasterChangeFactor(0.1, false));
+  double n_mw = -7.0;
+  double* two[2] = {&n_mw, &n_wm};
+  ASSERT_TRUE(old_master->Evaluate(two, &r, nullptr));
+  EXPECT_NEAR(r, 0.0, 1e-12);
+  EXPECT_LT(test::MaxJacobianError(*old_master, {&n_mw, &n_wm}, [&] { return (n_mw + n_wm) / 0.1; }), 1e-6);
+}
+
 TEST(VirtualSatelliteFactor, PointToPlaneClosedFormAndJacobian) {
   // Plane x + y = 10 (ENU), from three of its points.
   VirtualSatellite vs;

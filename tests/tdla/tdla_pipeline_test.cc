@@ -265,6 +265,67 @@ TEST(TdlaPipeline, CauchyCodeLossResistsReflectedCodes) {
   for (const fs::path& d : {data, clean}) fs::remove_all(d);
 }
 
+// The masters of both systems blocked at once: with the bridge (bridge_master_changes, the
+// default) the chains of their groups go on through the old master's chains and so does the
+// fix; without it every chain restarts and nothing is fixed for min_lock_s.
+TEST(TdlaPipeline, LostMastersKeepTheChainsThroughTheOldMastersChains) {
+  CleanRun run = SimulateAndRunClean("mc");
+  ASSERT_TRUE(run.ok);
+  auto clean_pos = ReadPosFile(run.clean / "solution.pos");
+  auto rows = ReadSatellitesCsv(run.clean / "satellites.csv");
+  auto rover = ReadRinexObs((run.data / "gnss" / "rover.obs").string());
+  ASSERT_TRUE(clean_pos.ok() && rows.ok() && rover.ok());
+  // The cut: the first epoch after ten fixed ones in a row of the clean run, 15 epochs before
+  // the end at least.
+  std::map<int64_t, int> quality;  // tow in 0.1 s -> clean quality
+  for (const PosRecord& p : clean_pos->records) quality[std::llround(p.time.tow_s() * 10)] = p.quality;
+  auto tenth = [](GpsTime t) { return std::llround(t.tow_s() * 10); };
+  size_t cut = 0;
+  for (size_t k = 10; k + 15 < rover->epochs.size() && cut == 0; ++k) {
+    bool fixed_run = true;
+    for (size_t j = k - 10; j < k; ++j) fixed_run = fixed_run && quality[tenth(rover->epochs[j].time)] == 1;
+    if (fixed_run) cut = k;
+  }
+  ASSERT_GT(cut, 0u) << "no ten fixed epochs in a row in the clean run";
+  std::set<SatId> masters;
+  for (const SatelliteRow& r : *rows) {
+    if (tenth(r.time) == tenth(rover->epochs[cut - 1].time) && r.master[0]) masters.insert(*r.master[0]);
+  }
+  ASSERT_GE(masters.size(), 2u);
+  for (size_t k = cut; k < rover->epochs.size(); ++k) {
+    std::erase_if(rover->epochs[k].sats, [&](const SatObservation& so) { return masters.count(so.sat) != 0; });
+  }
+  const fs::path lost = run.data / "gnss" / "rover_masters_lost.obs";
+  ASSERT_TRUE(WriteRinexObs304(*rover, lost.string()).ok());
+  const int64_t t0 = tenth(rover->epochs[cut].time);
+  auto fixed_after_cut = [&](bool bridge, const std::string& name, Metrics* m) {
+    TdlaRunRequest req = run.req;
+    req.rover = lost.string();
+    req.out = TempDir(name).string();
+    req.window.bridge_master_changes = bridge;
+    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    *m = EvaluateRun(req.out, run.data);
+    auto pos = ReadPosFile(fs::path(req.out) / "solution.pos");
+    int n = 0;
+    for (const PosRecord& p : pos.ok() ? pos->records : std::vector<PosRecord>{}) {
+      const int64_t t = tenth(p.time);
+      n += t >= t0 && t < t0 + 15 && p.quality == 1 ? 1 : 0;
+    }
+    fs::remove_all(req.out);
+    return n;
+  };
+  Metrics bridged, restarted;
+  const int n_bridged = fixed_after_cut(true, "mcb", &bridged);
+  const int n_restarted = fixed_after_cut(false, "mcr", &restarted);
+  // Measured: 15 of 15 fixed with the bridge, 0 without (whole run 49 % against 16 %).
+  EXPECT_GE(n_bridged, 10) << "without the bridge: " << n_restarted;
+  EXPECT_EQ(n_restarted, 0) << "with the bridge: " << n_bridged;
+  EXPECT_EQ(bridged.wrong_fixed_epochs, 0);
+  EXPECT_EQ(restarted.wrong_fixed_epochs, 0);
+  fs::remove_all(run.data);
+  fs::remove_all(run.clean);
+}
+
 TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   TdlaWindowOptions o;
   EXPECT_TRUE(ApplyTdlaMethod("3dla", &o));

@@ -104,6 +104,27 @@ TEST(WindowAmbiguity, FixedSolutionEqualsLeastSquaresWithTrueIntegers) {
   EXPECT_FALSE(few->attempted);
 }
 
+TEST(WindowAmbiguity, PartialFixDropsTheLargestVariancesUntilTheRatioPasses) {
+  // Four well-determined ambiguities (0.05 cycles) near integers and two new chains (1.5
+  // cycles) half-way between two: the whole set fails the ratio test, the four pass.
+  const int n = 6;
+  Eigen::VectorXd sd(n), a(n);
+  sd << 0.05, 1.5, 0.05, 0.05, 1.5, 0.05;
+  a << 3.02, 7.5, -4.01, 11.03, 0.5, 2.0;
+  const Eigen::MatrixXd Q = sd.cwiseAbs2().asDiagonal();
+  lambda::LambdaOptions lo;
+  Result<lambda::LambdaResult> whole = lambda::SolveLambda(a, Q, lo);
+  ASSERT_TRUE(whole.ok());
+  EXPECT_FALSE(whole->ratio_passed);
+  EXPECT_EQ(PartialFixSubset(Q, a, lo, 0.5, 0.0, 4), (std::vector<int>{0, 2, 3, 5}));
+  // Five required: no subset of five passes (one new chain stays in every one).
+  EXPECT_TRUE(PartialFixSubset(Q, a, lo, 0.5, 0.0, 5).empty());
+  // An ADOP limit below the four's 0.05: nothing.
+  EXPECT_TRUE(PartialFixSubset(Q, a, lo, 0.04, 0.0, 4).empty());
+  // All weak: nothing.
+  EXPECT_TRUE(PartialFixSubset(Eigen::MatrixXd::Identity(n, n) * 2.25, a, lo, 0.5, 0.0, 2).empty());
+}
+
 // r = A x (2 residuals, blocks of 2 and 1).
 class LinearCost final : public ceres::SizedCostFunction<2, 2, 1> {
  public:
