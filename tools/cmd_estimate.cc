@@ -47,7 +47,7 @@ struct EstimateArgs {
   double lio_max_duration_s = 0.0;
   int pcm_window = 60;            // 3dla-ne: --pcm-window
   double vs_weight = 1.0;         // 3dla*: --vs-weight
-  double doppler_ratio = 1.0;     // 3dla*: --doppler-ratio
+  double doppler_ratio = 0.1;     // 3dla*: --doppler-ratio
   double code_outlier_sigma = 0.0;  // 3dla*: --code-outlier-sigma
   std::string map_offset = "on";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map

@@ -33,7 +33,7 @@ struct TdlaEstimateInputs {
   int pcm_window = 60;       // --pcm-window: keyframes of the NLOS point-cloud map (3dla-ne)
   double vs_weight = 1.0;    // --vs-weight (3dla methods)
   std::string nlos_map = "corrected";  // --nlos-map corrected | drifted (3dla-ne)
-  double doppler_ratio = 1.0;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
+  double doppler_ratio = 0.1;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
   std::string map_offset = "on";  // --map-offset on | off (3dla methods)
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
   int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers

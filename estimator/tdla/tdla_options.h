@@ -3,7 +3,7 @@
 //
 // Weights (the paper's eq. 2 text): sigma_code from C/N0 and elevation (its ref. [41], our
 // estimator/spp/code_weighting.h), sigma_phase = sigma_code / code_to_phase_ratio (100),
-// sigma_Doppler = sigma_code * doppler_to_code_ratio (1, in m/s for the range rate),
+// sigma_Doppler = sigma_code * doppler_to_code_ratio (0.1; the paper 1; m/s on the range rate),
 // sigma_N = sigma_phase (converted to cycles by the wavelength).
 #pragma once
 
@@ -19,7 +19,10 @@ struct TdlaWeightOptions {
   CodeWeightingParams code;            // sigma_code^2 = sigma0^2 q(C/N0, el), per receiver
   bool single_difference_doubles = true;  // SD variance = 2 x receiver variance (rover + base)
   double code_to_phase_ratio = 100.0;  // sigma_code / sigma_phase (the paper: 100)
-  double doppler_to_code_ratio = 1.0;  // sigma_Doppler (m/s) / sigma_code (m) (the paper: 1)
+  // sigma_Doppler (m/s) / sigma_code (m). The paper: 1; ours 0.1 (session 11): with the
+  // paper's 1 a wrong window velocity at the entry of a street the LiDAR cannot see along
+  // ran urban_canyon_2 seed 2 to 91 m mean error, 2.9 m with 0.1 (docs/tdla.md, Weights).
+  double doppler_to_code_ratio = 0.1;
   double ambiguity_to_phase_ratio = 1.0;  // sigma_N / sigma_phase (the paper: 1)
   bool IsValid(std::string* why) const;
 };

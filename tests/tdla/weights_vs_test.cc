@@ -25,8 +25,12 @@ TEST(TdlaWeights, PaperRatios) {
   EXPECT_NEAR(s.code_m, std::sqrt(var_s + var_w), 1e-12);
   EXPECT_NEAR(s.phase_m, s.code_m / 100.0, 1e-12);
   EXPECT_NEAR(s.ambiguity_cycles, s.phase_m / lambda, 1e-12);
-  EXPECT_NEAR(DopplerSigmaMps(o, rover),
-              std::sqrt(CodeVarianceM2(o.code, rover.elevation_rad, 35.0)), 1e-12);
+  // sigma_Doppler: 0.1 sigma_code by default (docs/tdla.md, "Doppler weight"), the paper's
+  // sigma_code with the ratio 1.
+  const double sigma_code = std::sqrt(CodeVarianceM2(o.code, rover.elevation_rad, 35.0));
+  EXPECT_NEAR(DopplerSigmaMps(o, rover), 0.1 * sigma_code, 1e-12);
+  o.doppler_to_code_ratio = 1.0;
+  EXPECT_NEAR(DopplerSigmaMps(o, rover), sigma_code, 1e-12);
   // Lower C/N0 -> larger sigma.
   EXPECT_GT(SdCodeVarianceM2(o, {rover.elevation_rad, 25.0}, base), var_s);
 }
