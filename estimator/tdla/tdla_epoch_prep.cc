@@ -62,8 +62,7 @@ TdlaWindow::Impl::MasterChange TdlaWindow::Impl::FindMasterChange(const AmbKey& 
     best_t = older;
     best.via_w = it->second.amb;
     best.via_s = via_s ? via_s->amb : nullptr;
-    auto held = [](const Amb* x) { return x->held || x->on_held_chain; };
-    best.held = held(best.via_w) && (!via_s || held(best.via_s));
+    best.held = best.via_w->HeldOrOnHeldChain() && (!via_s || best.via_s->HeldOrOnHeldChain());
     best.chain_start = best.via_w->chain_start;
     if (via_s && best.via_s->chain_start > best.chain_start) best.chain_start = best.via_s->chain_start;
   }
@@ -346,7 +345,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     a->chain_start = link ? last->second.amb->chain_start : ep->t;
     if (link) {
       a->linked_to = last->second.amb;
-      a->on_held_chain = a->linked_to->held || a->linked_to->on_held_chain;
+      a->on_held_chain = a->linked_to->HeldOrOnHeldChain();
       Residual l;
       l.loss = &phase_huber;
       l.cost.reset(CreateAmbiguityFactor(sig.ambiguity_cycles));

@@ -84,6 +84,8 @@ struct Amb {
   // master change: both chains it continues).
   bool on_held_chain = false;
   DdCarrierMeasurement m;
+  // Held here or upstream: a pair continuing this block is on a held chain.
+  bool HeldOrOnHeldChain() const { return held || on_held_chain; }
 };
 
 struct Epoch {
