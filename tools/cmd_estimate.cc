@@ -47,9 +47,9 @@ struct EstimateArgs {
   double lio_max_duration_s = 0.0;
   int pcm_window = 60;            // 3dla-ne: --pcm-window
   double vs_weight = 1.0;         // 3dla*: --vs-weight
-  double doppler_ratio = 0.1;     // 3dla*: --doppler-ratio
+  double doppler_ratio = tdla::TdlaWeightOptions{}.doppler_to_code_ratio;  // 3dla*: --doppler-ratio
   double code_outlier_sigma = 0.0;  // 3dla*: --code-outlier-sigma
-  std::string map_offset = "on";  // 3dla*: --map-offset
+  std::string map_offset = "drift";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
   int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
   double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
@@ -330,8 +330,10 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")
       ->capture_default_str();
   app->add_option("--map-offset", a->map_offset,
-                  "3dla*: on = the GNSS sees the LIO map pose plus a random-walking offset; off = "
-                  "the map pose itself (the paper)")
+                  "3dla*: drift = the GNSS sees the LIO map pose plus an offset that follows a "
+                  "drift rate (m per m driven); on = a random-walking offset without the rate; "
+                  "off = the map pose itself (the paper)")
+      ->check(CLI::IsMember({"drift", "on", "off"}))
       ->capture_default_str();
   app->add_option("--code-outlier-sigma", a->code_outlier_sigma,
                   "3dla*: a post-fit DD code residual beyond this many sigmas takes its satellite out "

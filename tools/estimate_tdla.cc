@@ -198,7 +198,8 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.vs.vs_weight = in.vs_weight;
   req.window.corrected_map = in.nlos_map != "drifted";
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
-  req.window.map_offset = in.map_offset == "on";
+  req.window.map_offset = in.map_offset != "off";
+  req.window.map_offset_drift_rate = in.map_offset == "drift";
   req.window.max_code_residual_sigma = in.code_outlier_sigma;
   req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
   req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
@@ -236,8 +237,8 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   if (in.partial_fix != "on" && in.partial_fix != "off") {
     return ReportError(BadInput("--partial-fix must be 'on' or 'off'"));
   }
-  if (in.map_offset != "on" && in.map_offset != "off") {
-    return ReportError(BadInput("--map-offset must be 'on' or 'off'"));
+  if (in.map_offset != "drift" && in.map_offset != "on" && in.map_offset != "off") {
+    return ReportError(BadInput("--map-offset must be 'drift', 'on' or 'off'"));
   }
   if (!std::isfinite(in.code_outlier_sigma) || in.code_outlier_sigma < 0) {
     return ReportError(BadInput("--code-outlier-sigma must be >= 0 (0 = off)"));

@@ -7,8 +7,9 @@
 // prior the newest 100 nodes are optimised and the frame's antenna position is output
 // (Q 1 when its prior was fixed, 2 float, 5 LIO only). Writes OUT/solution.pos,
 // OUT/satellites.csv (the RTK run's; lc flags no NLOS) and OUT/run.json with per-stage timings.
-// The tightly coupled 3DLA methods (3dla, 3dla-ne, 3dla-cl) are not assembled yet: see
-// docs/tdla.md, "Status".
+//
+// `-m 3dla | 3dla-ne | 3dla-cl`: the tightly coupled window of estimator/tdla/tdla_run.h with
+// the options below (docs/tdla.md, "Methods").
 #pragma once
 
 #include <optional>
@@ -16,6 +17,8 @@
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "estimator/tdla/tdla_options.h"
 
 namespace canyon::cli {
 
@@ -33,8 +36,9 @@ struct TdlaEstimateInputs {
   int pcm_window = 60;       // --pcm-window: keyframes of the NLOS point-cloud map (3dla-ne)
   double vs_weight = 1.0;    // --vs-weight (3dla methods)
   std::string nlos_map = "corrected";  // --nlos-map corrected | drifted (3dla-ne)
-  double doppler_ratio = 0.1;  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
-  std::string map_offset = "on";  // --map-offset on | off (3dla methods)
+  // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
+  double doppler_ratio = tdla::TdlaWeightOptions{}.doppler_to_code_ratio;
+  std::string map_offset = "drift";  // --map-offset drift | on | off (3dla methods)
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
   int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
   double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)

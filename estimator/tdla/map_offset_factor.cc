@@ -9,13 +9,28 @@ namespace canyon::tdla {
 namespace {
 
 struct RandomWalk {
-  explicit RandomWalk(double sigma_m) : inv_sigma(1.0 / sigma_m) {}
+  explicit RandomWalk(const Eigen::Vector3d& sigma_m) : inv_sigma(sigma_m.cwiseInverse()) {}
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    for (int k = 0; k < 3; ++k) r[k] = (b[k] - a[k]) * T(inv_sigma);
+    for (int k = 0; k < 3; ++k) r[k] = (b[k] - a[k]) * T(inv_sigma(k));
     return true;
   }
-  double inv_sigma;
+  Eigen::Vector3d inv_sigma;
+};
+
+struct DriftStep {
+  DriftStep(const Eigen::Vector3d& sigma_step_m, double distance_m, double sigma_rate)
+      : inv_step(sigma_step_m.cwiseInverse()), d(distance_m), inv_rate(1.0 / sigma_rate) {}
+  template <typename T>
+  bool operator()(const T* delta_a, const T* rho_a, const T* delta_b, const T* rho_b, T* r) const {
+    for (int k = 0; k < 3; ++k) {
+      r[k] = (delta_b[k] - delta_a[k] - rho_a[k] * T(d)) * T(inv_step(k));
+      r[3 + k] = (rho_b[k] - rho_a[k]) * T(inv_rate);
+    }
+    return true;
+  }
+  Eigen::Vector3d inv_step;
+  double d, inv_rate;
 };
 
 struct Prior {
@@ -31,12 +46,22 @@ struct Prior {
 
 }  // namespace
 
-ceres::CostFunction* CreateMapOffsetRandomWalkFactor(double sigma_m) {
+ceres::CostFunction* CreateMapOffsetRandomWalkFactor(const Eigen::Vector3d& sigma_m) {
   return new ceres::AutoDiffCostFunction<RandomWalk, 3, 3, 3>(new RandomWalk(sigma_m));
+}
+
+ceres::CostFunction* CreateMapOffsetDriftFactor(const Eigen::Vector3d& sigma_step_m,
+                                                double distance_m, double sigma_rate) {
+  return new ceres::AutoDiffCostFunction<DriftStep, 6, 3, 3, 3, 3>(
+      new DriftStep(sigma_step_m, distance_m, sigma_rate));
 }
 
 ceres::CostFunction* CreateMapOffsetPriorFactor(const Eigen::Vector3d& delta0_enu_m, double sigma_m) {
   return new ceres::AutoDiffCostFunction<Prior, 3, 3>(new Prior(delta0_enu_m, sigma_m));
+}
+
+double MapOffsetRateStepSigma(double q_per_sqrt_m, double distance_m) {
+  return std::max(1e-6, q_per_sqrt_m * std::sqrt(std::max(0.0, distance_m)));
 }
 
 double MapOffsetStepSigmaM(double q_m_per_sqrt_s, double dt_s, double q_m_per_sqrt_m,

@@ -7,6 +7,15 @@
 // sigma_step^2 = q_t^2 dt + q_d^2 d (dt the time, d the distance travelled between the frames:
 // a LiDAR odometry drifts with the road it covers, and not while standing), and the first
 // frame's delta has a prior. Ceres stays in map_offset_factor.cc.
+//
+// With a drift rate (session 12, TdlaWindowOptions::map_offset_drift_rate): a LiDAR odometry's
+// drift is mostly a slow, steady slope per metre driven (on urban_canyon_1 the LIO alone rises
+// 0.043 m/s whatever the heading; a pitch error of 0.3 deg at 8 m/s), not a random walk. Per
+// frame a rate block rho[3] (ENU, m of offset per m driven) joins delta, and the step becomes
+// an integrated random walk: r = [(delta_b - delta_a - rho_a d) / sigma_step;
+// (rho_b - rho_a) / sigma_rate], sigma_rate = q_rho sqrt(d). The window then carries the slope
+// the GNSS saw over minutes through stretches where it sees little (the vertical in a deep
+// canyon, where every satellite left is high).
 #pragma once
 
 #include <Eigen/Core>
@@ -17,11 +26,19 @@ class CostFunction;
 
 namespace canyon::tdla {
 
-// Blocks delta_a[3], delta_b[3]; `sigma_m` the standard deviation of the step (per axis).
-ceres::CostFunction* CreateMapOffsetRandomWalkFactor(double sigma_m);
+// Blocks delta_a[3], delta_b[3]; `sigma_m` the standard deviation of the step per ENU axis.
+ceres::CostFunction* CreateMapOffsetRandomWalkFactor(const Eigen::Vector3d& sigma_m);
+
+// Blocks delta_a[3], rho_a[3], delta_b[3], rho_b[3] (the drift-rate step above); sigma_step_m
+// per ENU axis, distance_m driven between the frames, sigma_rate of the rate's step (m/m).
+ceres::CostFunction* CreateMapOffsetDriftFactor(const Eigen::Vector3d& sigma_step_m,
+                                                double distance_m, double sigma_rate);
 
 // One block delta[3]: (delta - delta0) / sigma_m.
 ceres::CostFunction* CreateMapOffsetPriorFactor(const Eigen::Vector3d& delta0_enu_m, double sigma_m);
+
+// The standard deviation of the drift rate's step over distance_m (at least 1e-6 m/m).
+double MapOffsetRateStepSigma(double q_per_sqrt_m, double distance_m);
 
 // The standard deviation of the random-walk step (at least 1 mm).
 double MapOffsetStepSigmaM(double q_m_per_sqrt_s, double dt_s, double q_m_per_sqrt_m,

@@ -29,10 +29,9 @@ void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
   reanchor_votes = 0;
   for (int a = 0; a < 3; ++a) offset[a] += (*d)[a];
   // The random walk from the previous frame's offset would pull the jump back: loosened to it.
+  cur->step_sigma_m = Eigen::Vector3d::Constant(std::max(d->norm(), 1.0));
   for (Residual& r : cur->offset_res) {
-    if (r.blocks.size() == 2 && r.blocks[1] == offset) {
-      r.cost.reset(CreateMapOffsetRandomWalkFactor(std::max(d->norm(), 1.0)));
-    }
+    if (r.blocks.size() >= 2 && r.blocks[r.blocks.size() / 2] == offset) r.cost.reset(OffsetStepCost(*cur));
   }
   // The carrier chains carry ambiguities that absorbed the lost track: they restart here (the
   // epoch's carrier pairs below open new ones at the shifted antenna).
@@ -207,6 +206,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   } else {
     for (int i = 0; i < n; ++i) {
       if (td_index[i] >= 0) slip[i] = ep->td[td_index[i]].lli_slip;
+      st->lli_slips += slip[i] ? 1 : 0;  // run.json counts the LLI slips here too
     }
   }
   for (int i = 0; i < n; ++i) {

@@ -211,7 +211,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"lidar_slip_detection", wopt.lidar_slip_detection},
                   {"vs_weight", wopt.vs.vs_weight},
                   {"doppler_to_code_ratio", wopt.weights.doppler_to_code_ratio},
-                  {"map_offset", wopt.map_offset},
+                  {"map_offset", !wopt.map_offset ? "off" : wopt.map_offset_drift_rate ? "drift" : "on"},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
                   {"vs_map", VsMapName(wopt.vs.map)},

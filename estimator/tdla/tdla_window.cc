@@ -28,6 +28,9 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(map_offset_rw_m_per_sqrt_s >= 0)) return fail("map_offset_rw_m_per_sqrt_s must be >= 0");
   if (!(map_offset_rw_m_per_sqrt_m >= 0)) return fail("map_offset_rw_m_per_sqrt_m must be >= 0");
   if (!(map_offset_prior_sigma_m > 0)) return fail("map_offset_prior_sigma_m must be > 0");
+  if (!(drift_rw_up_m_per_sqrt_m >= 0)) return fail("drift_rw_up_m_per_sqrt_m must be >= 0");
+  if (!(map_offset_rate_prior_sigma > 0)) return fail("map_offset_rate_prior_sigma must be > 0");
+  if (!(map_offset_rate_rw_per_sqrt_m >= 0)) return fail("map_offset_rate_rw_per_sqrt_m must be >= 0");
   if (!(fix_max_cn0_deficit_db > 0)) return fail("fix_max_cn0_deficit_db must be > 0");
   if (!(hold_sigma_cycles >= 0)) return fail("hold_sigma_cycles must be >= 0");
   if (min_epoch_code_pairs < 0) return fail("min_epoch_code_pairs must be >= 0");
@@ -64,14 +67,16 @@ void TdlaWindow::BeginFrame(const std::vector<lio::WindowFrame>& window,
   auto prev = m.frames.find(kf.id);
   m.cur = m.NewFrame(current, prev != m.frames.end() ? prev->second->offset : std::array<double, 3>{});
   if (m.o.map_offset && prev != m.frames.end()) {
-    Residual r;
+    FrameRec& a = *prev->second;
     const double distance_m = (Eigen::Map<const Eigen::Vector3d>(current.pose) -
                                Eigen::Map<const Eigen::Vector3d>(kf.pose)).norm();
-    r.cost.reset(CreateMapOffsetRandomWalkFactor(
-        MapOffsetStepSigmaM(m.o.map_offset_rw_m_per_sqrt_s, current.t - kf.t,
-                            m.o.map_offset_rw_m_per_sqrt_m, distance_m)));
-    r.blocks = {prev->second->offset.data(), m.cur->offset.data()};
-    m.cur->offset_res.push_back(std::move(r));
+    m.cur->step_distance_m = distance_m;
+    m.cur->step_sigma_m = m.OffsetStepSigma(current.t - kf.t, distance_m);
+    if (m.o.map_offset_drift_rate) {  // the slope carries on: delta_b = delta_a + rho_a d
+      m.cur->rate = a.rate;
+      for (int k = 0; k < 3; ++k) m.cur->offset[k] += a.rate[k] * distance_m;
+    }
+    m.cur->offset_res.push_back(m.OffsetStep(a, *m.cur));
   }
   while (m.next_epoch < m.epochs.size() &&
          m.epochs[m.next_epoch].rover->time - current.t <= kEpochToleranceS) {
@@ -169,6 +174,7 @@ void TdlaWindow::AddToProblem(ceres::Problem* problem, const std::vector<lio::Wi
   };
   auto add_frame = [&](FrameRec& f) {
     if (m.o.map_offset) problem->AddParameterBlock(f.offset.data(), 3);
+    if (m.o.map_offset && m.o.map_offset_drift_rate) problem->AddParameterBlock(f.rate.data(), 3);
     for (Residual& r : f.offset_res) add(r);
     for (auto& ep : f.epochs) {
       for (auto& a : ep->ambs) problem->AddParameterBlock(&a->value, 1);
@@ -215,6 +221,12 @@ void TdlaWindow::EndFrame(const lio::WindowFrame& current, bool keyframe,
       r.cost.reset(CreateMapOffsetPriorFactor(Eigen::Vector3d::Zero(), m.o.map_offset_prior_sigma_m));
       r.blocks = {m.cur->offset.data()};
       m.cur->offset_res.push_back(std::move(r));
+      if (m.o.map_offset_drift_rate) {  // no slope known at the start
+        Residual rr;
+        rr.cost.reset(CreateMapOffsetPriorFactor(Eigen::Vector3d::Zero(), m.o.map_offset_rate_prior_sigma));
+        rr.blocks = {m.cur->rate.data()};
+        m.cur->offset_res.push_back(std::move(rr));
+      }
     }
   }
   TdlaFrameOutput& out = m.cur->out;
@@ -340,6 +352,10 @@ void TdlaWindow::Marginalize(const lio::WindowFrame& oldest, lio::Marginalizatio
     if (m.o.map_offset) {
       d.insert(it->second->offset.data());
       drop->push_back(it->second->offset.data());
+      if (m.o.map_offset_drift_rate) {
+        d.insert(it->second->rate.data());
+        drop->push_back(it->second->rate.data());
+      }
     }
     for (auto& ep : it->second->epochs) {
       for (auto& a : ep->ambs) {

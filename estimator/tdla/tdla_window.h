@@ -91,6 +91,14 @@ struct TdlaWindowOptions {
   double map_offset_rw_m_per_sqrt_s = 0.01;  // random walk in time
   double map_offset_rw_m_per_sqrt_m = 0.1;   // and in distance travelled
   double map_offset_prior_sigma_m = 0.1;  // delta of the first frame (the initial pose's error)
+  // Drift rate (map_offset_factor.h; --map-offset drift): delta's step follows a per-frame
+  // slope rho (m per m driven) with its own random walk, the first frame's rho has a zero
+  // prior, and delta's own random walk in distance is tighter in height (the slope carries
+  // the steady part of the drift; the LIO's height drifts smoothly, its horizontal jumps).
+  bool map_offset_drift_rate = true;
+  double drift_rw_up_m_per_sqrt_m = 0.05;  // replaces map_offset_rw_m_per_sqrt_m for up
+  double map_offset_rate_prior_sigma = 0.01;      // rho of the first frame (m/m)
+  double map_offset_rate_rw_per_sqrt_m = 1.5e-4;  // rho's random walk (m/m per sqrt(m))
   // Pairs whose C/N0 (satellite or master) is further below the line-of-sight template than
   // this stay float (partial fixing).
   double fix_max_cn0_deficit_db = 5.0;

@@ -111,7 +111,10 @@ struct FrameRec {
   std::array<double, 3> offset{0.0, 0.0, 0.0};  // map offset delta (ENU, m): world = map + delta
   std::vector<std::unique_ptr<Epoch>> epochs;
   std::vector<Residual> vs;
-  std::vector<Residual> offset_res;  // random walk from the previous keyframe's delta, or prior
+  std::array<double, 3> rate{0.0, 0.0, 0.0};  // its drift rate rho (m per m driven), when on
+  double step_distance_m = 0.0;  // driven since the previous keyframe
+  Eigen::Vector3d step_sigma_m = Eigen::Vector3d::Zero();  // delta's step sigma from it (ENU)
+  std::vector<Residual> offset_res;  // step from the previous keyframe's delta (and rho), or prior
   std::vector<Residual> holds;       // fix-and-hold priors on this frame's ambiguity blocks
   std::vector<std::pair<Amb*, double>> fixed;  // the validated integers of the frame's epoch
   TdlaFrameOutput out;
@@ -271,6 +274,34 @@ struct TdlaWindow::Impl {
     r->offset = offset0;
     r->out.time = f.t;
     r->out.frame_id = f.id;
+    return r;
+  }
+  // The map offset's step sigma per ENU axis over dt_s and distance_m (map_offset_factor.h).
+  Eigen::Vector3d OffsetStepSigma(double dt_s, double distance_m) const {
+    const double h = MapOffsetStepSigmaM(o.map_offset_rw_m_per_sqrt_s, dt_s,
+                                         o.map_offset_rw_m_per_sqrt_m, distance_m);
+    const double u = MapOffsetStepSigmaM(
+        o.map_offset_rw_m_per_sqrt_s, dt_s,
+        o.map_offset_drift_rate ? o.drift_rw_up_m_per_sqrt_m : o.map_offset_rw_m_per_sqrt_m,
+        distance_m);
+    return {h, h, u};
+  }
+  // The step cost into frame b (its step sigma and distance): random walk or drift rate.
+  ceres::CostFunction* OffsetStepCost(const FrameRec& b) const {
+    if (!o.map_offset_drift_rate) return CreateMapOffsetRandomWalkFactor(b.step_sigma_m);
+    return CreateMapOffsetDriftFactor(
+        b.step_sigma_m, b.step_distance_m,
+        MapOffsetRateStepSigma(o.map_offset_rate_rw_per_sqrt_m, b.step_distance_m));
+  }
+  // The step factor from keyframe a's offset (and rate) to frame b's.
+  Residual OffsetStep(FrameRec& a, FrameRec& b) const {
+    Residual r;
+    r.cost.reset(OffsetStepCost(b));
+    if (o.map_offset_drift_rate) {
+      r.blocks = {a.offset.data(), a.rate.data(), b.offset.data(), b.rate.data()};
+    } else {
+      r.blocks = {a.offset.data(), b.offset.data()};
+    }
     return r;
   }
   // The antenna in the world frame (map pose + the frame's offset), alpha = 1.

@@ -3,8 +3,11 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include <ceres/cost_function.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
 #include <gtest/gtest.h>
 
 #include "estimator/tdla/ambiguity_factor.h"
@@ -227,7 +230,7 @@ TEST(MapOffset, RandomWalkPriorAndStepSigma) {
   // Step sigma^2 = q_t^2 dt + q_d^2 d: 0.01 m/sqrt(s) over 0.1 s and 0.1 m/sqrt(m) over 0.7 m.
   EXPECT_NEAR(MapOffsetStepSigmaM(0.01, 0.1, 0.1, 0.7), std::sqrt(1e-5 + 7e-3), 1e-12);
   EXPECT_NEAR(MapOffsetStepSigmaM(0.0, 1.0, 0.1, 0.0), 1e-3, 1e-15);  // standing: the floor
-  std::unique_ptr<ceres::CostFunction> rw(CreateMapOffsetRandomWalkFactor(0.2));
+  std::unique_ptr<ceres::CostFunction> rw(CreateMapOffsetRandomWalkFactor(Eigen::Vector3d::Constant(0.2)));
   std::array<double, 3> da{1.0, 2.0, 3.0}, db{1.1, 1.6, 3.0};
   double* blocks[2] = {da.data(), db.data()};
   std::array<double, 3> r{};
@@ -242,6 +245,70 @@ TEST(MapOffset, RandomWalkPriorAndStepSigma) {
   EXPECT_NEAR(r[0], 10.0, 1e-12);
   EXPECT_NEAR(r[1], 20.0, 1e-12);
   EXPECT_NEAR(r[2], 20.0, 1e-12);
+}
+
+TEST(MapOffset, DriftRateStepResidual) {
+  // r = [(delta_b - delta_a - rho_a d) / sigma_step ; (rho_b - rho_a) / sigma_rate].
+  std::unique_ptr<ceres::CostFunction> c(
+      CreateMapOffsetDriftFactor(Eigen::Vector3d(0.1, 0.1, 0.05), 10.0, 0.001));
+  std::array<double, 3> da{1.0, 2.0, 3.0}, ra{0.01, 0.0, 0.004}, db{1.1, 2.1, 3.04},
+      rb{0.01, 0.002, 0.005};
+  double* blocks[4] = {da.data(), ra.data(), db.data(), rb.data()};
+  std::array<double, 6> r{};
+  ASSERT_TRUE(c->Evaluate(blocks, r.data(), nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-12);               // 1.1 - 1.0 - 0.01 * 10
+  EXPECT_NEAR(r[1], 1.0, 1e-12);               // 0.1 / 0.1
+  EXPECT_NEAR(r[2], 0.0, 1e-12);               // 0.04 - 0.004 * 10
+  EXPECT_NEAR(r[4], 2.0, 1e-12);               // 0.002 / 0.001
+  EXPECT_NEAR(r[5], 1.0, 1e-12);
+  EXPECT_NEAR(MapOffsetRateStepSigma(1.5e-4, 100.0), 1.5e-3, 1e-15);
+  EXPECT_NEAR(MapOffsetRateStepSigma(1.5e-4, 0.0), 1e-6, 1e-18);  // standing: the floor
+}
+
+// A chain of 40 offsets 10 m apart; the first 20 see a position fix of a steady slope,
+// 0.005 m per m (the LIO's vertical drift), the last 20 see nothing. With the drift rate the
+// window carries the slope on through the gap; the random walk stops where the fixes stop.
+TEST(MapOffset, DriftRateCarriesTheSlopeThroughAGap) {
+  constexpr int kFrames = 40, kSeen = 20;
+  constexpr double kStepM = 10.0, kSlope = 0.005;
+  for (const bool rate : {true, false}) {
+    std::vector<std::array<double, 3>> delta(kFrames), rho(kFrames);
+    ceres::Problem problem;
+    for (int k = 0; k < kFrames; ++k) {
+      delta[k] = {0.0, 0.0, 0.0};
+      rho[k] = {0.0, 0.0, 0.0};
+      if (k < kSeen) {
+        problem.AddResidualBlock(
+            CreateMapOffsetPriorFactor(Eigen::Vector3d(0.0, 0.0, kSlope * kStepM * k), 0.02),
+            nullptr, delta[k].data());
+      }
+      if (k == 0) {
+        if (rate) problem.AddResidualBlock(CreateMapOffsetPriorFactor(Eigen::Vector3d::Zero(), 0.01), nullptr, rho[0].data());
+        continue;
+      }
+      const Eigen::Vector3d sigma = Eigen::Vector3d::Constant(MapOffsetStepSigmaM(0.0, 1.0, 0.02, kStepM));
+      if (rate) {
+        problem.AddResidualBlock(
+            CreateMapOffsetDriftFactor(sigma, kStepM, MapOffsetRateStepSigma(1.5e-4, kStepM)), nullptr,
+            delta[k - 1].data(), rho[k - 1].data(), delta[k].data(), rho[k].data());
+      } else {
+        problem.AddResidualBlock(CreateMapOffsetRandomWalkFactor(sigma), nullptr,
+                                 delta[k - 1].data(), delta[k].data());
+      }
+    }
+    ceres::Solver::Options so;
+    so.max_num_iterations = 20;
+    ceres::Solver::Summary sum;
+    ceres::Solve(so, &problem, &sum);
+    const double truth_end = kSlope * kStepM * (kFrames - 1);  // 1.95 m
+    if (rate) {
+      EXPECT_NEAR(rho[kFrames - 1][2], kSlope, 2e-4);
+      EXPECT_NEAR(delta[kFrames - 1][2], truth_end, 0.05);
+    } else {  // stays at the last fix, 0.95 m, a metre short
+      EXPECT_NEAR(delta[kFrames - 1][2], kSlope * kStepM * (kSeen - 1), 0.05);
+    }
+    EXPECT_NEAR(delta[kFrames - 1][0], 0.0, 1e-6);
+  }
 }
 
 TEST(AmbiguityFactor, HoldPriorResidualAndJacobian) {
