@@ -28,7 +28,9 @@ void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
   if (reanchor_votes < kReanchorConfirmEpochs) return;
   reanchor_votes = 0;
   for (int a = 0; a < 3; ++a) offset[a] += (*d)[a];
-  // The random walk from the previous frame's offset would pull the jump back: loosened to it.
+  // The step from the previous keyframe's offset (random walk or drift rate) would pull the
+  // jump back: loosened to it. The step is the residual whose middle block is this offset
+  // ({delta_a, delta_b} or {delta_a, rho_a, delta_b, rho_b}, Impl::OffsetStep).
   cur->step_sigma_m = Eigen::Vector3d::Constant(std::max(d->norm(), 1.0));
   for (Residual& r : cur->offset_res) {
     if (r.blocks.size() >= 2 && r.blocks[r.blocks.size() / 2] == offset) r.cost.reset(OffsetStepCost(*cur));
