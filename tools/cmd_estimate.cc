@@ -49,12 +49,16 @@ struct EstimateArgs {
   double vs_weight = 1.0;         // 3dla*: --vs-weight
   double doppler_ratio = tdla::TdlaWeightOptions{}.doppler_to_code_ratio;  // 3dla*: --doppler-ratio
   double code_outlier_sigma = 0.0;  // 3dla*: --code-outlier-sigma
+  double nlos_cn0_margin = tdla::NlosMapOptions{}.cn0_margin_db;            // 3dla-ne
+  double nlos_cn0_only_margin = tdla::NlosMapOptions{}.cn0_only_margin_db;  // 3dla-ne
+  double code_cn0_margin = tdla::NlosMapOptions{}.code_deweight_margin_db;   // 3dla-ne
   std::string map_offset = "drift";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
   int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
   double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
   std::string vs_map = "fixed";        // 3dla*: --vs-map
   std::string lidar_loss = "cauchy";   // lio, lc, 3dla*: --lidar-loss
+  int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // lio, lc, 3dla*
   std::string code_loss = "cauchy";    // 3dla*: --code-loss
   std::string partial_fix = "on";      // 3dla*: --partial-fix
 };
@@ -154,7 +158,8 @@ int RunEstimate(EstimateArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (a.method == "lio") {  // LiDAR/IMU only: no GNSS inputs (tools/estimate_lio.h)
     return RunLioEstimate(
-        {a.dataset, a.out, a.init_pose, a.lio_window, a.lio_max_duration_s, a.lidar_loss});
+        {a.dataset, a.out, a.init_pose, a.lio_window, a.lio_max_duration_s, a.lidar_loss,
+         a.ground_patch_window});
   }
   Status st = ResolveInputs(&a);
   if (!st) return ReportError(st.error());
@@ -181,7 +186,8 @@ int RunEstimate(EstimateArgs a) {
                             a.lio_max_duration_s, a.pcm_window, a.vs_weight, a.nlos_map,
                             a.doppler_ratio, a.map_offset, a.code_outlier_sigma,
                             a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map, a.lidar_loss,
-                            a.code_loss, a.partial_fix});
+                            a.code_loss, a.partial_fix, a.nlos_cn0_margin,
+                            a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -331,14 +337,36 @@ void RegisterEstimateCommand(CommandRegistry& r) {
       ->capture_default_str();
   app->add_option("--map-offset", a->map_offset,
                   "3dla*: drift = the GNSS sees the LIO map pose plus an offset that follows a "
-                  "drift rate (m per m driven); on = a random-walking offset without the rate; "
-                  "off = the map pose itself (the paper)")
-      ->check(CLI::IsMember({"drift", "on", "off"}))
+                  "drift rate (m per m driven, ENU); drift-vehicle = the rate in the vehicle's "
+                  "yawed frame; on = a random-walking offset without the rate; off = the map "
+                  "pose itself (the paper)")
+      ->check(CLI::IsMember({"drift", "drift-vehicle", "on", "off"}))
       ->capture_default_str();
   app->add_option("--code-outlier-sigma", a->code_outlier_sigma,
                   "3dla*: a post-fit DD code residual beyond this many sigmas takes its satellite out "
                   "for 5 s (0 = off)")
       ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  app->add_option("--ground-patch-window", a->ground_patch_window,
+                  "lio, lc, 3dla*: the planar-feature patch's ring windows widen on the ground up "
+                  "to this many columns each side (5 = fixed windows; 15 brings the ground in: "
+                  "docs/lio.md \"Ground patches\")")
+      ->check(CLI::Range(5, 100))
+      ->capture_default_str();
+  app->add_option("--nlos-cn0-margin", a->nlos_cn0_margin,
+                  "3dla-ne: a satellite the map blocks only above an open-topped wall column is "
+                  "NLOS when its C/N0 is this far below the line-of-sight template (dB)")
+      ->check(CLI::Range(0.0, 59.9))
+      ->capture_default_str();
+  app->add_option("--nlos-cn0-only-margin", a->nlos_cn0_only_margin,
+                  "3dla-ne: a satellite the map finds clear is NLOS when its C/N0 is this far "
+                  "below the line-of-sight template (dB; 0 = the map alone decides)")
+      ->check(CLI::Range(0.0, 59.9))
+      ->capture_default_str();
+  app->add_option("--code-cn0-margin", a->code_cn0_margin,
+                  "3dla-ne: a DD code whose C/N0 (or its master's) is this far below the "
+                  "line-of-sight template keeps its carrier, its code sigma grows 10x (dB; 0 = off)")
+      ->check(CLI::Range(0.0, 59.9))
       ->capture_default_str();
   app->add_option("--lio-max-duration", a->lio_max_duration_s, "lio: process only this many seconds (0: all)");
 }

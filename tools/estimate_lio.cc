@@ -13,7 +13,8 @@ int RunLioEstimate(const LioEstimateInputs& in) {
   const std::optional<lio::RobustLoss> loss = lio::RobustLossFromName(in.lidar_loss);
   if (!loss) return ReportError(BadInput("--lidar-loss must be 'huber' or 'cauchy'"));
   auto r = lio::RunLioOnDataset(
-      {in.dataset, in.out, in.init_pose, in.window_keyframes, in.max_duration_s, *loss});
+      {in.dataset, in.out, in.init_pose, in.window_keyframes, in.max_duration_s, *loss,
+       in.ground_patch_window});
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
   std::cout << "canyon estimate -m lio: " << r->frames << " of " << r->sweep_files << " sweeps, "

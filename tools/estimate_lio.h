@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "estimator/lio/lio_options.h"
+
 namespace canyon::cli {
 
 struct LioEstimateInputs {
@@ -18,6 +20,7 @@ struct LioEstimateInputs {
   int window_keyframes = 10;
   double max_duration_s = 0.0;  // 0: all sweeps
   std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy
+  int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

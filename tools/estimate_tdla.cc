@@ -87,7 +87,8 @@ int RunLc(const TdlaEstimateInputs& in) {
   const double rtk_s = Since(t0);
   t0 = Clock::now();
   if (int rc = RunLioEstimate({in.dataset, (out_dir / "lio").string(), in.init_pose,
-                               in.lio_window, in.lio_max_duration_s, in.lidar_loss});
+                               in.lio_window, in.lio_max_duration_s, in.lidar_loss,
+                               in.ground_patch_window});
       rc != 0) {
     return rc;
   }
@@ -195,18 +196,23 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.max_duration_s = in.lio_max_duration_s;
   req.window.elevation_mask_deg = in.elevation_mask_deg;
   req.window.nlos.window_keyframes = in.pcm_window;
+  req.window.nlos.cn0_margin_db = in.nlos_cn0_margin_db;
+  req.window.nlos.cn0_only_margin_db = in.nlos_cn0_only_margin_db;
   req.window.vs.vs_weight = in.vs_weight;
   req.window.corrected_map = in.nlos_map != "drifted";
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
   req.window.map_offset = in.map_offset != "off";
-  req.window.map_offset_drift_rate = in.map_offset == "drift";
+  req.window.map_offset_drift_rate = in.map_offset == "drift" || in.map_offset == "drift-vehicle";
+  req.window.drift_rate_vehicle_frame = in.map_offset == "drift-vehicle";
   req.window.max_code_residual_sigma = in.code_outlier_sigma;
   req.window.cold_fix_confirm_epochs = in.cold_fix_confirm;
   req.window.cold_fix_max_adop_cycles = in.cold_fix_max_adop;
   req.window.vs.map = *tdla::VsMapFromName(in.vs_map);  // checked in RunTdlaEstimate
   req.lidar_loss = *lio::RobustLossFromName(in.lidar_loss);  // checked in RunTdlaEstimate
+  req.ground_patch_window = in.ground_patch_window;
   req.window.code_loss = *lio::RobustLossFromName(in.code_loss);
   req.window.partial_fix = in.partial_fix == "on";
+  req.window.nlos.code_deweight_margin_db = in.code_cn0_margin_db;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
@@ -237,8 +243,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   if (in.partial_fix != "on" && in.partial_fix != "off") {
     return ReportError(BadInput("--partial-fix must be 'on' or 'off'"));
   }
-  if (in.map_offset != "drift" && in.map_offset != "on" && in.map_offset != "off") {
-    return ReportError(BadInput("--map-offset must be 'drift', 'on' or 'off'"));
+  if (in.map_offset != "drift" && in.map_offset != "drift-vehicle" && in.map_offset != "on" &&
+      in.map_offset != "off") {
+    return ReportError(BadInput("--map-offset must be 'drift', 'drift-vehicle', 'on' or 'off'"));
   }
   if (!std::isfinite(in.code_outlier_sigma) || in.code_outlier_sigma < 0) {
     return ReportError(BadInput("--code-outlier-sigma must be >= 0 (0 = off)"));

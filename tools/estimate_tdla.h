@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "estimator/lio/lio_options.h"
 #include "estimator/tdla/tdla_options.h"
 
 namespace canyon::cli {
@@ -38,7 +39,7 @@ struct TdlaEstimateInputs {
   std::string nlos_map = "corrected";  // --nlos-map corrected | drifted (3dla-ne)
   // --doppler-ratio: sigma_Doppler (m/s) / sigma_code (m)
   double doppler_ratio = tdla::TdlaWeightOptions{}.doppler_to_code_ratio;
-  std::string map_offset = "drift";  // --map-offset drift | on | off (3dla methods)
+  std::string map_offset = "drift";  // --map-offset drift | drift-vehicle | on | off (3dla methods)
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
   int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
   double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)
@@ -46,6 +47,10 @@ struct TdlaEstimateInputs {
   std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy (the LIO's point-to-plane)
   std::string code_loss = "cauchy";   // --code-loss huber | cauchy (3dla*: DD code)
   std::string partial_fix = "on";     // --partial-fix on | off (3dla*)
+  double nlos_cn0_margin_db = tdla::NlosMapOptions{}.cn0_margin_db;  // --nlos-cn0-margin
+  double nlos_cn0_only_margin_db = tdla::NlosMapOptions{}.cn0_only_margin_db;  // --nlos-cn0-only-margin
+  int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
+  double code_cn0_margin_db = tdla::NlosMapOptions{}.code_deweight_margin_db;  // --code-cn0-margin
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

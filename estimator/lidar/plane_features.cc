@@ -27,6 +27,9 @@ bool PlaneFeatureOptions::IsValid(std::string* why) const {
   if (!(min_range_m >= 0.0 && max_range_m > min_range_m)) return fail("need 0 <= min_range_m < max_range_m");
   if (!(max_neighbour_gap_ratio > 0.0)) return fail("max_neighbour_gap_ratio must be > 0");
   if (!(patch_radius_m > 0.0)) return fail("patch_radius_m must be > 0");
+  if (max_patch_half_window < curvature_half_window) {
+    return fail("max_patch_half_window must be >= curvature_half_window");
+  }
   if (!(max_patch_distance_m > 0.0)) return fail("max_patch_distance_m must be > 0");
   if (!(max_plane_ratio > 0.0 && max_plane_ratio < 1.0)) return fail("max_plane_ratio must be in (0, 1)");
   if (!(min_spread_ratio >= 0.0 && min_spread_ratio < 1.0)) return fail("min_spread_ratio must be in [0, 1)");
@@ -179,9 +182,9 @@ PlanarFeatures ExtractPlanarFeatures(const ScanCloud& cloud, const PlaneFeatureO
   }
 
   std::vector<Eigen::Vector3d> patch;
-  auto add_ring_window = [&](int r, int k) {
+  auto add_ring_window = [&](int r, int k, int half) {
     const int m = static_cast<int>(rings[r].size());
-    for (int j = std::max(0, k - w); j <= std::min(m - 1, k + w); ++j) patch.push_back(trees[r].points[j]);
+    for (int j = std::max(0, k - half); j <= std::min(m - 1, k + half); ++j) patch.push_back(trees[r].points[j]);
   };
 
   std::vector<int> candidates;
@@ -227,26 +230,42 @@ PlanarFeatures ExtractPlanarFeatures(const ScanCloud& cloud, const PlaneFeatureO
   for (int idx : candidates) {
     const ScanPoint& sp = cloud.points[idx];
     const int r = sp.ring;
-    patch.clear();
-    add_ring_window(r, pos_in_ring[idx]);
+    const int k = pos_in_ring[idx];
     std::array<int, 2> others{r - 1, r + 1};
     if (r == 0) others = {1, 2};
     if (r == num_rings - 1) others = {r - 2, r - 1};
+    std::array<uint32_t, 2> nn{0, 0};
+    double reach2 = 0.0;  // squared distance to the farther of the two other rings
     bool ok = true;
-    for (int q : others) {
+    for (int i = 0; i < 2; ++i) {
+      const int q = others[i];
       if (q < 0 || q >= num_rings || trees[q].points.empty()) {
         ok = false;
         break;
       }
-      uint32_t nn = 0;
       double d2 = 0.0;
-      if (trees[q].tree->Knn(sp.p_lidar_m, 1, &nn, &d2) != 1 || d2 > o.patch_radius_m * o.patch_radius_m) {
+      if (trees[q].tree->Knn(sp.p_lidar_m, 1, &nn[i], &d2) != 1 || d2 > o.patch_radius_m * o.patch_radius_m) {
         ok = false;
         break;
       }
-      add_ring_window(q, static_cast<int>(nn));
+      reach2 = std::max(reach2, d2);
     }
     if (ok) {
+      // Ring windows at least half as long as the other rings are far: on the ground the rings
+      // lie 0.2-1.5 m apart while 2w+1 columns span 0.1-0.4 m, and such a patch (three short
+      // parallel strokes) failed the spread or thinness test (94 % of the ground candidates of
+      // urban_canyon_1; walls, whose rings are ~8 columns apart, keep w).
+      const auto& rp = trees[r].points;
+      const double step = (rp[k + w] - rp[k - w]).norm() / (2.0 * w);  // column spacing
+      int half = w;
+      if (step > 0.0) {
+        half = static_cast<int>(std::min<double>(o.max_patch_half_window,
+                                                 std::ceil(0.5 * std::sqrt(reach2) / step)));
+        half = std::max(half, w);
+      }
+      patch.clear();
+      add_ring_window(r, k, half);
+      for (int i = 0; i < 2; ++i) add_ring_window(others[i], static_cast<int>(nn[i]), half);
       const PatchPlane plane = FitPatch(patch);
       const Eigen::Vector3d& l = plane.eigenvalues;
       ok = l(0) <= o.max_plane_ratio * l(1) && l(1) >= o.min_spread_ratio * l(2) &&

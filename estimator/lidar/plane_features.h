@@ -8,8 +8,10 @@
 // 3. Planarity check of the local patch: the 2w+1 ring neighbours of the point plus, on two
 //    other rings (r-1 and r+1; r+1, r+2 on the lowest ring; r-2, r-1 on the highest), the
 //    nearest point (k-d tree per ring, within patch_radius_m) and its w neighbours each side
-//    along that ring. (Nearest neighbours in 3D alone would all sit on the point's own ring:
-//    the rings are ~8x sparser than the columns, and a line says nothing about a plane.)
+//    along that ring; all three windows widen to half the distance of the farther other ring
+//    (at most max_patch_half_window columns each side: the ground's rings are far apart).
+//    (Nearest neighbours in 3D alone would all sit on the point's own ring: the rings are ~8x
+//    sparser than the columns, and a line says nothing about a plane.)
 //    Eigenvalues l1 <= l2 <= l3 of the patch covariance must satisfy l1 <= max_plane_ratio * l2
 //    (thin) and l2 >= min_spread_ratio * l3 (not a line), and every patch point must be within
 //    max_patch_distance_m of the plane. The normal is the eigenvector of l1, pointing to the
@@ -37,6 +39,9 @@ struct PlaneFeatureOptions {
   double max_range_m = 80.0;
   double max_neighbour_gap_ratio = 0.1;  // |r_j - r_i| / r_i above: occlusion edge, rejected
   double patch_radius_m = 2.0;     // the other rings' nearest points must be within this
+  // The patch's ring windows widen (up to this many columns each side) to half the distance of
+  // the farther other ring, so that a ground patch is not three short parallel strokes.
+  int max_patch_half_window = 15;
   double max_patch_distance_m = 0.1;  // every patch point within this of the patch plane
   double max_plane_ratio = 0.05;   // l1 / l2 at most
   double min_spread_ratio = 0.05;  // l2 / l3 at least

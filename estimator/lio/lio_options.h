@@ -43,9 +43,14 @@ struct LioOptions {
   // Planar features: 20 per ring sector (not the extractor's 40): fewer candidates to test for
   // planarity, most of which the 1500-feature map budget dropped anyway (docs/lio.md, measured
   // on urban_canyon_1; 15 let the box-room test drift 0.19 m in height, 20 keeps it at 2 cm).
+  // The patch windows stay fixed (max_patch_half_window = w, the extractor before session 13;
+  // --ground-patch-window): the widened ones bring the ground in and cut the LIO's climb on
+  // urban_canyon_1 seed 1 from 11.4 to 3.3 m 3D mean, but 3dla-ne, tuned on the fixed ones,
+  // lost fixes with them (docs/lio.md "Ground patches").
   lidar::PlaneFeatureOptions features = [] {
     lidar::PlaneFeatureOptions f;
     f.max_per_sector = 20;
+    f.max_patch_half_window = f.curvature_half_window;
     return f;
   }();
   lidar::LocalMapOptions map;

@@ -52,6 +52,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
   LioOptions opt;
   opt.window_keyframes = in.window_keyframes;
   opt.lidar_loss = in.lidar_loss;
+  opt.features.max_patch_half_window = in.ground_patch_window;
   opt.extrinsic = meta->Extrinsic();
   const std::string extrinsic_source =
       meta->lidar.has_extrinsic ? "meta.json" : "default (UrbanNav: R = I, p = [0, 0, 0.28] m)";
@@ -152,6 +153,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
                   {"keyframe_interval_s", opt.keyframe_interval_s},
                   {"max_factor_features", opt.max_factor_features}, {"lidar_sigma_m", opt.lidar_sigma_m},
                   {"lidar_loss", RobustLossName(opt.lidar_loss)},
+                  {"ground_patch_window", opt.features.max_patch_half_window},
                   {"coarse_rounds_huber", opt.coarse_rounds_huber},
                   {"registration_rounds", opt.registration_rounds},
                   {"earth_rotation", opt.earth_rotation}};

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "estimator/lio/lio_options.h"
 #include "estimator/lio/robust_loss.h"
 
 namespace canyon::lio {
@@ -25,6 +26,7 @@ struct LioRunRequest {
   int window_keyframes = 10;
   double max_duration_s = 0.0;  // 0: all sweeps
   RobustLoss lidar_loss = RobustLoss::kCauchy;  // --lidar-loss
+  int ground_patch_window = LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
 };
 
 struct LioRunSummary {

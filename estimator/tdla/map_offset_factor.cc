@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <ceres/autodiff_cost_function.h>
 
 namespace canyon::tdla {
@@ -19,18 +20,23 @@ struct RandomWalk {
 };
 
 struct DriftStep {
-  DriftStep(const Eigen::Vector3d& sigma_step_m, double distance_m, double sigma_rate)
-      : inv_step(sigma_step_m.cwiseInverse()), d(distance_m), inv_rate(1.0 / sigma_rate) {}
+  DriftStep(const Eigen::Vector3d& sigma_step_m, double distance_m, double sigma_rate,
+            double yaw_rad)
+      : inv_step(sigma_step_m.cwiseInverse()), d(distance_m), inv_rate(1.0 / sigma_rate),
+        c(std::cos(yaw_rad)), s(std::sin(yaw_rad)) {}
   template <typename T>
   bool operator()(const T* delta_a, const T* rho_a, const T* delta_b, const T* rho_b, T* r) const {
+    // rho_a turned by the yaw into ENU (identity at yaw 0).
+    const T step[3] = {(T(c) * rho_a[0] - T(s) * rho_a[1]) * T(d),
+                       (T(s) * rho_a[0] + T(c) * rho_a[1]) * T(d), rho_a[2] * T(d)};
     for (int k = 0; k < 3; ++k) {
-      r[k] = (delta_b[k] - delta_a[k] - rho_a[k] * T(d)) * T(inv_step(k));
+      r[k] = (delta_b[k] - delta_a[k] - step[k]) * T(inv_step(k));
       r[3 + k] = (rho_b[k] - rho_a[k]) * T(inv_rate);
     }
     return true;
   }
   Eigen::Vector3d inv_step;
-  double d, inv_rate;
+  double d, inv_rate, c, s;
 };
 
 struct Prior {
@@ -51,9 +57,21 @@ ceres::CostFunction* CreateMapOffsetRandomWalkFactor(const Eigen::Vector3d& sigm
 }
 
 ceres::CostFunction* CreateMapOffsetDriftFactor(const Eigen::Vector3d& sigma_step_m,
-                                                double distance_m, double sigma_rate) {
+                                                double distance_m, double sigma_rate,
+                                                double yaw_rad) {
   return new ceres::AutoDiffCostFunction<DriftStep, 6, 3, 3, 3, 3>(
-      new DriftStep(sigma_step_m, distance_m, sigma_rate));
+      new DriftStep(sigma_step_m, distance_m, sigma_rate, yaw_rad));
+}
+
+Eigen::Vector3d MapOffsetDriftStepEnu(const double* rho, double distance_m, double yaw_rad) {
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  return distance_m * Eigen::Vector3d(c * rho[0] - s * rho[1], s * rho[0] + c * rho[1], rho[2]);
+}
+
+double HeadingYawRad(const double* pose) {
+  const Eigen::Quaterniond q(pose[6], pose[3], pose[4], pose[5]);
+  const Eigen::Vector3d x = q.normalized() * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
 }
 
 ceres::CostFunction* CreateMapOffsetPriorFactor(const Eigen::Vector3d& delta0_enu_m, double sigma_m) {

@@ -31,8 +31,19 @@ ceres::CostFunction* CreateMapOffsetRandomWalkFactor(const Eigen::Vector3d& sigm
 
 // Blocks delta_a[3], rho_a[3], delta_b[3], rho_b[3] (the drift-rate step above); sigma_step_m
 // per ENU axis, distance_m driven between the frames, sigma_rate of the rate's step (m/m).
+// With yaw_rad the rate lives in the vehicle's yawed frame (session 13): the step is
+// d R_z(yaw) rho_a, R_z the rotation about up from that frame to ENU (yaw 0: rho in ENU). A
+// LiDAR mounted a fraction of a degree off drifts sideways and up in the vehicle's frame, so
+// the ENU direction of its drift turns with every corner; in the vehicle's frame it holds.
 ceres::CostFunction* CreateMapOffsetDriftFactor(const Eigen::Vector3d& sigma_step_m,
-                                                double distance_m, double sigma_rate);
+                                                double distance_m, double sigma_rate,
+                                                double yaw_rad = 0.0);
+
+// The step the rate predicts, d R_z(yaw) rho (ENU, m).
+Eigen::Vector3d MapOffsetDriftStepEnu(const double* rho, double distance_m, double yaw_rad);
+
+// The yaw of a pose[7] (p, q x y z w): the angle of its body x axis from east, about up.
+double HeadingYawRad(const double* pose);
 
 // One block delta[3]: (delta - delta0) / sigma_m.
 ceres::CostFunction* CreateMapOffsetPriorFactor(const Eigen::Vector3d& delta0_enu_m, double sigma_m);

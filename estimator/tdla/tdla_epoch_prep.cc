@@ -184,6 +184,18 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
       nlos[i] = it->second;
     }
   }
+  // Codes far below the line-of-sight C/N0 template, also of satellites the map lets through:
+  // their carriers stay, their codes lose weight (code_deweight_margin_db).
+  std::vector<bool> weak_code(n, false);
+  if (o.nlos_exclusion && map.NumKeyframes() > 0 && o.nlos.code_deweight_margin_db > 0) {
+    for (int i = 0; i < n; ++i) {
+      const double el = e.obs[i].elevation_rad;
+      if (!(el > 0)) continue;
+      const std::optional<double> los_cn0 = cn0_template.At(el);
+      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
+      weak_code[i] = los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.code_deweight_margin_db;
+    }
+  }
   st->nlos_excluded += ep->nlos;
   st->nlos_s += Since(t0);
   // Cycle slips: LLI, and the triple difference on the predicted state (not in 3dla-cl).
@@ -258,6 +270,10 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     m.w = dsat[p.master];
     m.dd_code_m = s.sd_code_m() - w.sd_code_m();
     m.sigma_m = DdFactorSigmas(o.weights, var_sd[p.sat], var_sd[p.master], 1.0).code_m;
+    if (weak_code[p.sat] || weak_code[p.master]) {
+      m.sigma_m *= o.nlos.code_deweight_factor;
+      ++st->codes_deweighted;
+    }
     codes.push_back(m);
   }
   if (ep->offset != nullptr && o.code_reanchor) ReanchorOnCode(codes, kf, c, ep->offset, in, st);

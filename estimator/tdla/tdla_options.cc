@@ -72,6 +72,12 @@ bool NlosMapOptions::IsValid(std::string* why) const {
   }
   if (!std::isfinite(wall_min_height_m)) return Fail(why, "nlos.wall_min_height_m must be finite");
   if (!(cn0_margin_db >= 0 && cn0_margin_db < 60)) return Fail(why, "nlos.cn0_margin_db must be in [0, 60)");
+  if (!(code_deweight_margin_db >= 0 && code_deweight_margin_db < 60)) {
+    return Fail(why, "nlos.code_deweight_margin_db must be in [0, 60)");
+  }
+  if (!(code_deweight_factor >= 1 && code_deweight_factor <= 1e6)) {
+    return Fail(why, "nlos.code_deweight_factor must be in [1, 1e6]");
+  }
   if (!(cn0_only_margin_db >= 0 && cn0_only_margin_db < 60)) {
     return Fail(why, "nlos.cn0_only_margin_db must be in [0, 60)");
   }

@@ -87,8 +87,15 @@ struct NlosMapOptions {
   double cn0_margin_db = 6.0;
   // A satellite the map finds clear is NLOS when its C/N0 is more than this below the
   // template (the blocking wall lies outside the map: behind a corner, beyond the window);
-  // 0 = off (the map's verdict alone, as the paper).
+  // 0 = off (the map's verdict alone, as the paper). --nlos-cn0-only-margin; 5 dB (session 13)
+  // lifted urban_canyon_2 seed 1 and lost on seeds 2 and 3 (docs/tdla.md, session 13).
   double cn0_only_margin_db = 10.0;
+  // A code whose C/N0 (or its master's) is more than this below the template keeps its
+  // carrier but its DD code sigma grows by code_deweight_factor (0 = off, the default;
+  // --code-cn0-margin): a reflection strong enough to fade the signal moves the code by metres
+  // and the carrier by centimetres. 4 dB was measured in session 13 and not kept (docs/tdla.md).
+  double code_deweight_margin_db = 0.0;
+  double code_deweight_factor = 10.0;
   double cn0_template_percentile = 75.0;
   int cn0_template_min_samples = 20;
   bool cn0_template_non_decreasing = true;  // a bin's template >= every lower bin's

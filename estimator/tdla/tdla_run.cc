@@ -90,6 +90,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
   lio::LioOptions lopt;
   lopt.window_keyframes = in.lio_window;
   lopt.lidar_loss = in.lidar_loss;
+  lopt.features.max_patch_half_window = in.ground_patch_window;
   lopt.extrinsic = meta->Extrinsic();
   for (const std::string& w : meta->FallbackWarnings()) summary.warnings.push_back(w);
   const int64_t time_offset_ns = meta->LidarTimeOffsetNs();
@@ -212,11 +213,16 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"vs_weight", wopt.vs.vs_weight},
                   {"doppler_to_code_ratio", wopt.weights.doppler_to_code_ratio},
                   {"map_offset", !wopt.map_offset ? "off" : wopt.map_offset_drift_rate ? "drift" : "on"},
+                  {"drift_rate_frame", wopt.drift_rate_vehicle_frame ? "vehicle" : "enu"},
+                  {"nlos_cn0_margin_db", wopt.nlos.cn0_margin_db},
+                  {"nlos_cn0_only_margin_db", wopt.nlos.cn0_only_margin_db},
+                  {"code_deweight_margin_db", wopt.nlos.code_deweight_margin_db},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
                   {"vs_map", VsMapName(wopt.vs.map)},
                   {"lio_window_keyframes", lopt.window_keyframes},
                   {"lidar_loss", lio::RobustLossName(lopt.lidar_loss)},
+                  {"ground_patch_window", lopt.features.max_patch_half_window},
                   {"code_loss", lio::RobustLossName(wopt.code_loss)},
                   {"elevation_mask_deg", wopt.elevation_mask_deg},
                   {"ratio_threshold", wopt.ratio_threshold},
@@ -241,6 +247,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"vs_candidates", ts.vs_candidates}, {"vs_factors", ts.vs_factors},
                {"cold_fixes_waiting", ts.cold_fixes_waiting},
                {"partial_fixes", ts.partial_fixes},
+               {"codes_deweighted", ts.codes_deweighted},
                {"master_changes_bridged", ts.master_changes},
                {"graph_optimisations", ts.graph_optimisations}};
   j["warnings"] = {{"unreadable_sweeps", unreadable}, {"empty_sweeps", ls.skipped_empty_sweeps},

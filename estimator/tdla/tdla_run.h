@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "core/error.h"
+#include "estimator/lio/lio_options.h"
 #include "estimator/tdla/tdla_window.h"
 
 namespace canyon::tdla {
@@ -30,6 +31,7 @@ struct TdlaRunRequest {
   int lio_window = 10;
   double max_duration_s = 0.0;
   lio::RobustLoss lidar_loss = lio::RobustLoss::kCauchy;  // the LIO's point-to-plane factors
+  int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
   TdlaWindowOptions window;        // method, --pcm-window, --vs-weight, --nlos-map applied on top
 };
 

@@ -72,9 +72,11 @@ void TdlaWindow::BeginFrame(const std::vector<lio::WindowFrame>& window,
                                Eigen::Map<const Eigen::Vector3d>(kf.pose)).norm();
     m.cur->step_distance_m = distance_m;
     m.cur->step_sigma_m = m.OffsetStepSigma(current.t - kf.t, distance_m);
-    if (m.o.map_offset_drift_rate) {  // the slope carries on: delta_b = delta_a + rho_a d
+    if (m.o.map_offset_drift_rate) {  // the slope carries on: delta_b = delta_a + R rho_a d
+      m.cur->step_yaw_rad = m.o.drift_rate_vehicle_frame ? HeadingYawRad(kf.pose) : 0.0;
       m.cur->rate = a.rate;
-      for (int k = 0; k < 3; ++k) m.cur->offset[k] += a.rate[k] * distance_m;
+      const Eigen::Vector3d step = MapOffsetDriftStepEnu(a.rate.data(), distance_m, m.cur->step_yaw_rad);
+      for (int k = 0; k < 3; ++k) m.cur->offset[k] += step[k];
     }
     m.cur->offset_res.push_back(m.OffsetStep(a, *m.cur));
   }

@@ -96,6 +96,12 @@ struct TdlaWindowOptions {
   // prior, and delta's own random walk in distance is tighter in height (the slope carries
   // the steady part of the drift; the LIO's height drifts smoothly, its horizontal jumps).
   bool map_offset_drift_rate = true;
+  // The rate in the vehicle's yawed frame (forward, left, up; map_offset_factor.h) instead of
+  // ENU: a LiDAR mounting error drifts the same way in the vehicle's frame on every street
+  // (--map-offset drift-vehicle). Off by default: on the seed-1 runs of session 13 it gained
+  // on urban_canyon_2 (8.62 against 8.43 % fixed, 1.52 against 1.60 m) and lost on
+  // urban_canyon_1 (90.75 against 92.68 %, 0.089 against 0.075 m).
+  bool drift_rate_vehicle_frame = false;
   double drift_rw_up_m_per_sqrt_m = 0.05;  // replaces map_offset_rw_m_per_sqrt_m for up
   double map_offset_rate_prior_sigma = 0.01;      // rho of the first frame (m/m)
   double map_offset_rate_rw_per_sqrt_m = 1.5e-4;  // rho's random walk (m/m per sqrt(m))
@@ -148,7 +154,7 @@ struct TdlaStats {
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
       code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0,
-      partial_fixes = 0, master_changes = 0;
+      partial_fixes = 0, master_changes = 0, codes_deweighted = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

@@ -113,6 +113,7 @@ struct FrameRec {
   std::vector<Residual> vs;
   std::array<double, 3> rate{0.0, 0.0, 0.0};  // its drift rate rho (m per m driven), when on
   double step_distance_m = 0.0;  // driven since the previous keyframe
+  double step_yaw_rad = 0.0;     // the rate's frame for that step (0: ENU; drift_rate_vehicle_frame)
   Eigen::Vector3d step_sigma_m = Eigen::Vector3d::Zero();  // delta's step sigma from it (ENU)
   std::vector<Residual> offset_res;  // step from the previous keyframe's delta (and rho), or prior
   std::vector<Residual> holds;       // fix-and-hold priors on this frame's ambiguity blocks
@@ -291,7 +292,7 @@ struct TdlaWindow::Impl {
     if (!o.map_offset_drift_rate) return CreateMapOffsetRandomWalkFactor(b.step_sigma_m);
     return CreateMapOffsetDriftFactor(
         b.step_sigma_m, b.step_distance_m,
-        MapOffsetRateStepSigma(o.map_offset_rate_rw_per_sqrt_m, b.step_distance_m));
+        MapOffsetRateStepSigma(o.map_offset_rate_rw_per_sqrt_m, b.step_distance_m), b.step_yaw_rad);
   }
   // The step factor from keyframe a's offset (and rate) to frame b's.
   Residual OffsetStep(FrameRec& a, FrameRec& b) const {

@@ -89,6 +89,36 @@ TEST(PlaneFeatures, NoisyRoomStillOnFaces) {
   EXPECT_LT(bad_normal, static_cast<int>(f.points_lidar_m.size()) / 50);
 }
 
+TEST(PlaneFeatures, OpenGroundGivesFeatures) {
+  // A LiDAR 1.8 m above open flat ground: the downward rings lie 0.2-1.5 m apart on it while
+  // 2w+1 columns span a few decimetres, so a patch of fixed windows is three short parallel
+  // strokes and failed the spread test for most ground candidates (session 13: the LIO's pitch,
+  // hence its height, then rested on the walls and the gyro). The widened windows keep them.
+  test::BoxScene scene;
+  scene.ground_z_m = -1.8;
+  test::SweepSpec spec;
+  spec.columns = 2170;
+  spec.seed = 3;
+  const ScanCloud cloud = test::ScanScene(scene, [](double) { return Eigen::Isometry3d::Identity(); }, spec);
+  const PlanarFeatures f = ExtractPlanarFeatures(cloud, PlaneFeatureOptions{});
+  ASSERT_GT(f.stats.num_candidates, 200u);
+  int vertical = 0;
+  for (size_t i = 0; i < f.points_lidar_m.size(); ++i) {
+    EXPECT_NEAR(f.points_lidar_m[i].z(), -1.8, 1e-9);
+    vertical += f.normals_lidar[i].z() > std::cos(1.0 * std::numbers::pi / 180.0);
+  }
+  std::cout << "ground: " << f.points_lidar_m.size() << " features of " << f.stats.num_candidates
+            << " candidates\n";
+  EXPECT_GT(f.points_lidar_m.size(), f.stats.num_candidates * 6 / 10);
+  EXPECT_EQ(vertical, static_cast<int>(f.points_lidar_m.size()));
+  // The fixed windows of before (at most curvature_half_window columns each side).
+  PlaneFeatureOptions fixed;
+  fixed.max_patch_half_window = fixed.curvature_half_window;
+  const PlanarFeatures g = ExtractPlanarFeatures(cloud, fixed);
+  std::cout << "ground, fixed windows: " << g.points_lidar_m.size() << " features\n";
+  EXPECT_LT(g.points_lidar_m.size() * 2, f.points_lidar_m.size());
+}
+
 TEST(PlaneFeatures, SmoothnessZeroOnALineLargeAtACorner) {
   // One ring: 21 points along a straight wall, then a 90 degree corner.
   ScanCloud cloud;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include <ceres/cost_function.h>
@@ -308,6 +309,67 @@ TEST(MapOffset, DriftRateCarriesTheSlopeThroughAGap) {
       EXPECT_NEAR(delta[kFrames - 1][2], kSlope * kStepM * (kSeen - 1), 0.05);
     }
     EXPECT_NEAR(delta[kFrames - 1][0], 0.0, 1e-6);
+  }
+}
+
+TEST(MapOffset, DriftRateInTheVehicleFrameTurnsWithTheYaw) {
+  // Yaw 90 deg (body x to the north): a rate of (0.01 forward, 0.002 left, 0.004 up) over 10 m
+  // steps the offset 0.1 m north, 0.02 m west, 0.04 m up.
+  std::unique_ptr<ceres::CostFunction> c(CreateMapOffsetDriftFactor(
+      Eigen::Vector3d(0.1, 0.1, 0.05), 10.0, 0.001, std::numbers::pi / 2));
+  std::array<double, 3> da{1.0, 2.0, 3.0}, ra{0.01, 0.002, 0.004}, db{0.98, 2.1, 3.04}, rb = ra;
+  double* blocks[4] = {da.data(), ra.data(), db.data(), rb.data()};
+  std::array<double, 6> r{};
+  ASSERT_TRUE(c->Evaluate(blocks, r.data(), nullptr));
+  for (double x : r) EXPECT_NEAR(x, 0.0, 1e-12);
+  const Eigen::Vector3d step = MapOffsetDriftStepEnu(ra.data(), 10.0, std::numbers::pi / 2);
+  EXPECT_NEAR((step - Eigen::Vector3d(-0.02, 0.1, 0.04)).norm(), 0.0, 1e-12);
+  const std::array<double, 7> north{0, 0, 0, 0, 0, std::sin(std::numbers::pi / 4), std::cos(std::numbers::pi / 4)};
+  EXPECT_NEAR(HeadingYawRad(north.data()), std::numbers::pi / 2, 1e-12);
+}
+
+// A drive east for 20 steps of 10 m, then north for 20 with nothing seen: the LIO drifts
+// 0.004 m per m to its left (a LiDAR mounted 0.23 deg off in yaw). The rate in the vehicle's
+// frame turns with the car and carries the drift west after the corner; the ENU rate keeps
+// pushing north and ends ~0.8 m off.
+TEST(MapOffset, VehicleFrameRateCarriesASidewaysDriftRoundACorner) {
+  constexpr int kFrames = 40, kSeen = 20;
+  constexpr double kStepM = 10.0, kSide = 0.004;
+  auto yaw_at = [](int k) { return k <= kSeen ? 0.0 : std::numbers::pi / 2; };  // step into k
+  // Truth: east leg drifts north (left of east), north leg drifts west (left of north).
+  std::vector<Eigen::Vector3d> truth(kFrames, Eigen::Vector3d::Zero());
+  for (int k = 1; k < kFrames; ++k) {
+    truth[k] = truth[k - 1] + (k <= kSeen ? Eigen::Vector3d(0, kSide * kStepM, 0)
+                                          : Eigen::Vector3d(-kSide * kStepM, 0, 0));
+  }
+  for (const bool vehicle : {true, false}) {
+    std::vector<std::array<double, 3>> delta(kFrames), rho(kFrames);
+    ceres::Problem problem;
+    for (int k = 0; k < kFrames; ++k) {
+      delta[k] = {0.0, 0.0, 0.0};
+      rho[k] = {0.0, 0.0, 0.0};
+      if (k < kSeen) problem.AddResidualBlock(CreateMapOffsetPriorFactor(truth[k], 0.02), nullptr, delta[k].data());
+      if (k == 0) {
+        problem.AddResidualBlock(CreateMapOffsetPriorFactor(Eigen::Vector3d::Zero(), 0.01), nullptr, rho[0].data());
+        continue;
+      }
+      const Eigen::Vector3d sigma = Eigen::Vector3d::Constant(MapOffsetStepSigmaM(0.0, 1.0, 0.02, kStepM));
+      problem.AddResidualBlock(
+          CreateMapOffsetDriftFactor(sigma, kStepM, MapOffsetRateStepSigma(1.5e-4, kStepM),
+                                     vehicle ? yaw_at(k) : 0.0),
+          nullptr, delta[k - 1].data(), rho[k - 1].data(), delta[k].data(), rho[k].data());
+    }
+    ceres::Solver::Options so;
+    so.max_num_iterations = 20;
+    ceres::Solver::Summary sum;
+    ceres::Solve(so, &problem, &sum);
+    const Eigen::Vector3d end(delta[kFrames - 1][0], delta[kFrames - 1][1], delta[kFrames - 1][2]);
+    const double err = (end - truth[kFrames - 1]).norm();
+    if (vehicle) {
+      EXPECT_LT(err, 0.1) << end.transpose();
+    } else {
+      EXPECT_GT(err, 0.5) << end.transpose();
+    }
   }
 }
 

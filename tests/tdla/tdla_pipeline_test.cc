@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -94,10 +97,11 @@ SatId HighestNonMaster(const fs::path& run, const std::set<SatId>& skip = {}) {
   return victim;
 }
 
-// DATASET/gnss/NAME: the rover RINEX with `metres` added to the victims' pseudoranges from the
-// 21st epoch on; returns that epoch's TOW (-1 when the file could not be made).
+// DATASET/gnss/NAME: the rover RINEX with `metres` added to the victims' pseudoranges (and
+// their C/N0 lowered by cn0_drop_db) from the 21st epoch on; returns that epoch's TOW (-1 when
+// the file could not be made).
 double WithCodeBias(const fs::path& data, const std::set<SatId>& victims, double metres,
-                    const std::string& name) {
+                    const std::string& name, double cn0_drop_db = 0.0) {
   auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
   EXPECT_TRUE(rover.ok()) << rover.error().ToString();
   if (!rover.ok() || rover->epochs.size() < 21) return -1.0;
@@ -106,6 +110,7 @@ double WithCodeBias(const fs::path& data, const std::set<SatId>& victims, double
       if (victims.count(so.sat) == 0) continue;
       for (SignalObservation& sg : so.signals) {
         if (sg.has_code()) sg.pseudorange_m += metres;
+        if (sg.has_cn0()) sg.cn0_dbhz -= cn0_drop_db;
       }
     }
   }
@@ -262,6 +267,57 @@ TEST(TdlaPipeline, CauchyCodeLossResistsReflectedCodes) {
   const double huber = float_error(bad, lio::RobustLoss::kHuber);
   EXPECT_LT(cauchy, 1.3 * clean_err);
   EXPECT_GT(huber, 1.8 * clean_err);
+  for (const fs::path& d : {data, clean}) fs::remove_all(d);
+}
+
+TEST(TdlaPipeline, FadedCodesLoseTheirWeight) {
+  // A high satellite whose C/N0 drops 6 dB from the 21st epoch on (a strong reflection beside
+  // the direct signal) and whose code runs 15 m long: its DD codes lose weight for the C/N0
+  // deficit (code_deweight_margin_db, here 2 dB) while the satellite stays in the solution
+  // (alone in its elevation bin, it pulls its own template down part of the way, so the 5 dB
+  // NLOS test lets it through: measured 68 codes deweighted against 44 in the clean run, 30
+  // epochs with it in), and the float stays where the clean run is.
+  CleanRun run = SimulateAndRunClean("w");
+  const fs::path &data = run.data, &clean = run.clean;
+  TdlaRunRequest& req = run.req;
+  ASSERT_TRUE(run.ok);
+  const SatId a = HighestNonMaster(clean);
+  const double tow0 = WithCodeBias(data, {a}, 15.0, "rover_faded.obs", 6.0);
+  ASSERT_GT(tow0, 0.0);
+  req.window.ratio_threshold = 1e9;  // no fix: the float solution alone
+  struct Out {
+    double err3d_m = 0.0;
+    int deweighted = -1, victim_used = 0;
+  };
+  auto run_with = [&](const std::string& rover, double margin_db) {
+    const fs::path out = TempDir("w" + std::to_string(static_cast<int>(10 * margin_db)));
+    req.rover = rover;
+    req.out = out.string();
+    req.window.nlos.code_deweight_margin_db = margin_db;
+    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    Out o;
+    o.err3d_m = EvaluateRun(out, data).err3d.mean;
+    std::ifstream js(out / "run.json");
+    const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+    const size_t at = text.find("\"codes_deweighted\":");
+    if (at != std::string::npos) o.deweighted = std::stoi(text.substr(at + 19));
+    auto rows = ReadSatellitesCsv(out / "satellites.csv");
+    for (const SatelliteRow& r : rows.ok() ? *rows : std::vector<SatelliteRow>{}) {
+      o.victim_used += r.sat == a && r.used && r.time.tow_s() > tow0 + 0.05;
+    }
+    fs::remove_all(out);
+    return o;
+  };
+  const std::string faded = (data / "gnss" / "rover_faded.obs").string();
+  const Out c = run_with("", 2.0), f = run_with(faded, 2.0), off = run_with(faded, 0.0);
+  std::cout << "deweighted DD codes: clean " << c.deweighted << ", faded " << f.deweighted
+            << " (" << f.victim_used << " epochs with the faded satellite in), off "
+            << off.deweighted << "; 3D mean " << c.err3d_m << " / " << f.err3d_m << " / "
+            << off.err3d_m << " m\n";
+  EXPECT_GT(f.victim_used, 20);
+  EXPECT_GE(f.deweighted, c.deweighted + f.victim_used * 8 / 10);
+  EXPECT_EQ(off.deweighted, 0);
+  EXPECT_LT(f.err3d_m, 1.3 * c.err3d_m);
   for (const fs::path& d : {data, clean}) fs::remove_all(d);
 }
 
