@@ -274,8 +274,8 @@ TEST(TdlaPipeline, FadedCodesLoseTheirWeight) {
   // A high satellite whose C/N0 drops 6 dB from the 21st epoch on (a strong reflection beside
   // the direct signal) and whose code runs 15 m long: its DD codes lose weight for the C/N0
   // deficit (code_deweight_margin_db, here 2 dB) while the satellite stays in the solution
-  // (alone in its elevation bin, it pulls its own template down part of the way, so the 5 dB
-  // NLOS test lets it through: measured 68 codes deweighted against 44 in the clean run, 30
+  // (alone in its elevation bin, it pulls its own template down part of the way, and the NLOS
+  // test's 10 dB lets it through: measured 68 codes deweighted against 44 in the clean run, 30
   // epochs with it in), and the float stays where the clean run is.
   CleanRun run = SimulateAndRunClean("w");
   const fs::path &data = run.data, &clean = run.clean;
