@@ -275,7 +275,7 @@ TEST(TdlaPipeline, FadedCodesLoseTheirWeight) {
   // the direct signal) and whose code runs 15 m long: its DD codes lose weight for the C/N0
   // deficit (code_deweight_margin_db, here 2 dB) while the satellite stays in the solution
   // (alone in its elevation bin, it pulls its own template down part of the way, and the NLOS
-  // test's 10 dB lets it through: measured 68 codes deweighted against 44 in the clean run, 30
+  // test's 10 dB lets it through: measured 68 codes deweighted against 44 in the clean run, 31
   // epochs with it in), and the float stays where the clean run is.
   CleanRun run = SimulateAndRunClean("w");
   const fs::path &data = run.data, &clean = run.clean;
