@@ -54,8 +54,8 @@ struct EstimateArgs {
   double code_cn0_margin = tdla::NlosMapOptions{}.code_deweight_margin_db;   // 3dla-ne
   std::string map_offset = "drift";  // 3dla*: --map-offset
   std::string nlos_map = "corrected";  // 3dla-ne: --nlos-map
-  int cold_fix_confirm = 1;            // 3dla*: --cold-fix-confirm
-  double cold_fix_max_adop = 0.4;      // 3dla*: --cold-fix-max-adop
+  int cold_fix_confirm = tdla::TdlaWindowOptions{}.cold_fix_confirm_epochs;      // 3dla*
+  double cold_fix_max_adop = tdla::TdlaWindowOptions{}.cold_fix_max_adop_cycles;  // 3dla*
   std::string vs_map = "fixed";        // 3dla*: --vs-map
   std::string lidar_loss = "cauchy";   // lio, lc, 3dla*: --lidar-loss
   int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // lio, lc, 3dla*

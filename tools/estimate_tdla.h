@@ -20,6 +20,7 @@
 
 #include "estimator/lio/lio_options.h"
 #include "estimator/tdla/tdla_options.h"
+#include "estimator/tdla/tdla_window.h"
 
 namespace canyon::cli {
 
@@ -41,8 +42,10 @@ struct TdlaEstimateInputs {
   double doppler_ratio = tdla::TdlaWeightOptions{}.doppler_to_code_ratio;
   std::string map_offset = "drift";  // --map-offset drift | drift-vehicle | on | off (3dla methods)
   double code_outlier_sigma = 0.0;  // --code-outlier-sigma: post-fit DD code check (0 = off)
-  int cold_fix_confirm = 1;  // --cold-fix-confirm N: frames a cold fix must repeat its integers
-  double cold_fix_max_adop = 0.4;  // --cold-fix-max-adop: ADOP limit of a cold fix (cycles)
+  // --cold-fix-confirm N: frames a cold fix must repeat its integers; --cold-fix-max-adop: the
+  // ADOP limit of a cold fix (cycles)
+  int cold_fix_confirm = tdla::TdlaWindowOptions{}.cold_fix_confirm_epochs;
+  double cold_fix_max_adop = tdla::TdlaWindowOptions{}.cold_fix_max_adop_cycles;
   std::string vs_map = "fixed";  // --vs-map fixed | lio | nlos: where the VS planes come from
   std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy (the LIO's point-to-plane)
   std::string code_loss = "cauchy";   // --code-loss huber | cauchy (3dla*: DD code)
