@@ -61,4 +61,9 @@ std::optional<double> Cn0Template::At(double elevation_rad) const {
   return v;
 }
 
+bool Cn0Template::Below(double elevation_rad, double cn0_dbhz, double margin_db) const {
+  const std::optional<double> t = At(elevation_rad);
+  return t && std::isfinite(cn0_dbhz) && cn0_dbhz < *t - margin_db;
+}
+
 }  // namespace canyon::tdla

@@ -26,6 +26,9 @@ class Cn0Template {
   void Add(double elevation_rad, double cn0_dbhz);
   // The template at this elevation (dB-Hz); nullopt until some bin has min_samples.
   std::optional<double> At(double elevation_rad) const;
+  // True when the template at this elevation is known, cn0_dbhz is reported (finite) and lies
+  // more than margin_db below it.
+  bool Below(double elevation_rad, double cn0_dbhz, double margin_db) const;
 
  private:
   static constexpr double kStepDb = 0.25;

@@ -139,9 +139,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     std::set<SatId> done;
     for (int i = 0; i < n; ++i) {
       const double el = e.obs[i].elevation_rad;
-      const std::optional<double> los_cn0 = cn0_provisional.At(el);
-      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
-      nlos[i] = el > 0 && los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+      nlos[i] = el > 0 && cn0_provisional.Below(el, Cn0Of(*in.rover, e.obs[i]), o.nlos.cn0_only_margin_db);
       if (nlos[i] && done.insert(e.obs[i].sat).second) {
         ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
         ++ep->nlos;
@@ -170,10 +168,10 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
         if (c == LosClass::kBlockedAboveMap) {
           // Above the LiDAR's view the wall is a guess: NLOS when the C/N0 is low too.
           b = !o.nlos.open_top_needs_low_cn0 || !cn0_known || cn0 < *los_cn0 - o.nlos.cn0_margin_db;
-        } else if (c == LosClass::kClear && cn0_known && o.nlos.cn0_only_margin_db > 0) {
+        } else if (c == LosClass::kClear && o.nlos.cn0_only_margin_db > 0) {
           // No map evidence (the blocking wall is outside the map): a C/N0 far below the
           // line-of-sight level still marks a reflected signal.
-          b = cn0 < *los_cn0 - o.nlos.cn0_only_margin_db;
+          b = cn0_template.Below(el, cn0, o.nlos.cn0_only_margin_db);
         }
         it = blocked.emplace(e.obs[i].sat, b).first;
         if (b) {
@@ -190,10 +188,8 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   if (o.nlos_exclusion && map.NumKeyframes() > 0 && o.nlos.code_deweight_margin_db > 0) {
     for (int i = 0; i < n; ++i) {
       const double el = e.obs[i].elevation_rad;
-      if (!(el > 0)) continue;
-      const std::optional<double> los_cn0 = cn0_template.At(el);
-      const double cn0 = Cn0Of(*in.rover, e.obs[i]);
-      weak_code[i] = los_cn0 && std::isfinite(cn0) && cn0 < *los_cn0 - o.nlos.code_deweight_margin_db;
+      weak_code[i] = el > 0 && cn0_template.Below(el, Cn0Of(*in.rover, e.obs[i]),
+                                                  o.nlos.code_deweight_margin_db);
     }
   }
   st->nlos_excluded += ep->nlos;

@@ -1,5 +1,7 @@
 // The line-of-sight C/N0 template (estimator/tdla/cn0_template.h): the percentile of each 10 deg
 // elevation bin, borrowed from the nearest filled bin, none before any bin is filled.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "estimator/tdla/cn0_template.h"
@@ -29,6 +31,17 @@ TEST(Cn0Template, PercentileOfTheBinAndNearestFilledBin) {
   t.Add(60 * kDeg, std::nan(""));
   EXPECT_NEAR(*t.At(65 * kDeg), 44.5, 0.25);
   EXPECT_FALSE(t.At(std::nan("")).has_value());
+}
+
+TEST(Cn0Template, BelowNeedsATemplateAReportedCn0AndTheMargin) {
+  Cn0Template t(75.0, 20);
+  EXPECT_FALSE(t.Below(47 * kDeg, 10.0, 5.0));  // no template yet
+  for (int i = 0; i < 40; ++i) t.Add((45 + 0.1 * i) * kDeg, 30.0 + 0.5 * i);
+  const double level = *t.At(47 * kDeg);
+  EXPECT_TRUE(t.Below(47 * kDeg, level - 5.5, 5.0));
+  EXPECT_FALSE(t.Below(47 * kDeg, level - 5.0, 5.0));  // at the margin: not below it
+  EXPECT_FALSE(t.Below(47 * kDeg, level - 4.5, 5.0));
+  EXPECT_FALSE(t.Below(47 * kDeg, std::nan(""), 5.0));  // not reported: no evidence
 }
 
 TEST(Cn0Template, NonDecreasingWithElevation) {

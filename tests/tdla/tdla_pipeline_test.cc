@@ -55,6 +55,16 @@ Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
   return ev.ok() ? ev->metrics : Metrics{};
 }
 
+// req run on `rover` (empty: the dataset's own) into a fresh TempDir(name), which it returns.
+fs::path RunInto(TdlaRunRequest& req, const std::string& rover, const std::string& name) {
+  const fs::path out = TempDir(name);
+  req.rover = rover;
+  req.out = out.string();
+  const auto r = RunTdlaOnDataset(req);
+  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().ToString());
+  return out;
+}
+
 // A short simulated dataset and a 3dla-ne run on it with the clean RINEX (TempDir(prefix +
 // "data"), TempDir(prefix + "clean")); req stays set up for the faulted runs after it.
 struct CleanRun {
@@ -252,11 +262,8 @@ TEST(TdlaPipeline, CauchyCodeLossResistsReflectedCodes) {
   ASSERT_GT(WithCodeBias(data, {a, b}, 12.0, "rover_multipath.obs"), 0.0);
   req.window.ratio_threshold = 1e9;  // no fix: the float solution alone
   auto float_error = [&](const std::string& rover, lio::RobustLoss l) {
-    const fs::path out = TempDir(std::string("m") + lio::RobustLossName(l));
-    req.rover = rover;
-    req.out = out.string();
     req.window.code_loss = l;
-    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    const fs::path out = RunInto(req, rover, std::string("m") + lio::RobustLossName(l));
     const double e = EvaluateRun(out, data).err3d.mean;
     fs::remove_all(out);
     return e;
@@ -290,11 +297,8 @@ TEST(TdlaPipeline, FadedCodesLoseTheirWeight) {
     int deweighted = -1, victim_used = 0;
   };
   auto run_with = [&](const std::string& rover, double margin_db) {
-    const fs::path out = TempDir("w" + std::to_string(static_cast<int>(10 * margin_db)));
-    req.rover = rover;
-    req.out = out.string();
     req.window.nlos.code_deweight_margin_db = margin_db;
-    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    const fs::path out = RunInto(req, rover, "w" + std::to_string(static_cast<int>(10 * margin_db)));
     Out o;
     o.err3d_m = EvaluateRun(out, data).err3d.mean;
     std::ifstream js(out / "run.json");
@@ -356,10 +360,8 @@ TEST(TdlaPipeline, LostMastersKeepTheChainsThroughTheOldMastersChains) {
   const int64_t t0 = tenth(rover->epochs[cut].time);
   auto fixed_after_cut = [&](bool bridge, const std::string& name, Metrics* m) {
     TdlaRunRequest req = run.req;
-    req.rover = lost.string();
-    req.out = TempDir(name).string();
     req.window.bridge_master_changes = bridge;
-    EXPECT_TRUE(RunTdlaOnDataset(req).ok());
+    RunInto(req, lost.string(), name);
     *m = EvaluateRun(req.out, run.data);
     auto pos = ReadPosFile(fs::path(req.out) / "solution.pos");
     int n = 0;
