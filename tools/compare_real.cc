@@ -14,10 +14,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double Mean(const std::vector<int>& v) {
+template <typename T>
+double Mean(const std::vector<T>& v) {
   if (v.empty()) return std::nan("");
   double s = 0;
-  for (int x : v) s += x;
+  for (T x : v) s += x;
   return s / static_cast<double>(v.size());
 }
 
@@ -68,6 +69,22 @@ std::vector<Row> Rows(const ReceiverStats& s, const ReceiverStats& r) {
   }
   add("spp_used_mean", "", Mean(s.used), Mean(r.used));
   add("spp_excluded_mean", "", Mean(s.excluded), Mean(r.excluded));
+  // Carrier arcs: their number, mean length and the share of all carrier time in arcs of at
+  // least 10 / 30 / 60 s.
+  auto share = [](const std::vector<double>& a, double min_s) {
+    double all = 0, in = 0;
+    for (double x : a) {
+      all += x;
+      in += x >= min_s - 1e-6 ? x : 0.0;
+    }
+    return all > 0 ? in / all : NAN;
+  };
+  add("carrier_arcs", "", static_cast<double>(s.carrier_arcs_s.size()),
+      static_cast<double>(r.carrier_arcs_s.size()));
+  add("carrier_arc_mean_s", "", Mean(s.carrier_arcs_s), Mean(r.carrier_arcs_s));
+  for (double m : {10.0, 30.0, 60.0}) {
+    add("carrier_time_in_arcs", ">=" + F(m, 0) + "s", share(s.carrier_arcs_s, m), share(r.carrier_arcs_s, m));
+  }
   for (double p : {50.0, 95.0}) {
     add("spp_err2d_m", std::string("p").append(F(p, 0)), Percentile(s.err2d_m, p), Percentile(r.err2d_m, p));
   }
@@ -103,6 +120,8 @@ std::vector<std::string> Differences(const std::vector<Row>& rows) {
       } else {
         ratio_note(r, 2.0, r.metric);
       }
+    } else if (r.metric == "carrier_arc_mean_s") {
+      ratio_note(r, 1.5, "mean carrier arc (s)");
     } else if (r.metric == "spp_residual_rms_m" || r.metric == "spp_err2d_m") {
       ratio_note(r, 1.5, r.metric + " " + r.bin);
     } else if (r.metric == "spp_availability" && std::abs(r.sim - r.real) > 0.05) {
@@ -123,6 +142,7 @@ std::string Markdown(const std::vector<Row>& rows, const std::vector<std::string
     << "| metric | bin | sim | real |\n|---|---|---:|---:|\n";
   for (const Row& r : rows) {
     const bool count = r.metric.find("count") != std::string::npos || r.metric == "lli_slips" ||
+                       r.metric == "carrier_arcs" ||
                        r.metric == "loss_of_lock" || r.metric == "epochs_analysed";
     m << "| " << r.metric << " | " << r.bin << " | " << F(r.sim, count ? 0 : 2) << " | "
       << F(r.real, count ? 0 : 2) << " |\n";

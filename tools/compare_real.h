@@ -10,13 +10,16 @@
 //   - slips: LLI bit 0 on a carrier phase, and loss of lock = a satellite's carrier present in
 //     one analysed epoch and gone in the next;
 //   - SPP: our SPP (default options) on the decimated file; per-epoch residual RMS, satellites
-//     used and excluded, horizontal error against the truth when there is one.
+//     used and excluded, horizontal error against the truth when there is one;
+//   - carrier arcs (CarrierArcsS) on the full file: what limits ambiguity resolution in a
+//     canyon is how long a carrier stays continuous, and the two files' arcs are compared.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "core/observation.h"
 
 namespace canyon::cli {
 
@@ -53,6 +56,7 @@ struct ReceiverStats {
   std::vector<int> used, excluded;
   std::vector<double> err2d_m;           // NaN without truth or fix
   int positions_from_truth = 0, positions_from_spp = 0;
+  std::vector<double> carrier_arcs_s;    // CarrierArcsS at 1.5 / rate
 };
 
 struct CompareRealResult {
@@ -65,6 +69,13 @@ struct CompareRealResult {
 
 // Percentile (0..100, linear interpolation) of the finite values; NaN when none.
 double Percentile(std::vector<double> v, double p);
+
+// The lengths (s) of the continuous carrier arcs of every satellite signal: an arc runs over
+// consecutive epochs with the carrier present; it ends at LLI bit 0 (the new epoch opens the
+// next arc) or when the carrier is absent longer than max_gap_s. Its length is last - first
+// epoch plus the file's median epoch interval (one epoch = one interval). Order: by signal,
+// then time.
+std::vector<double> CarrierArcsS(const ObsData& obs, double max_gap_s);
 
 Result<ReceiverStats> AnalyseReceiver(const std::string& label, const std::string& obs_path,
                                       const std::vector<std::string>& navs,

@@ -41,6 +41,43 @@ const SignalObservation* FirstWithCn0(const SatObservation& s) {
 
 }  // namespace
 
+std::vector<double> CarrierArcsS(const ObsData& obs, double max_gap_s) {
+  std::vector<double> dt;
+  for (size_t k = 1; k < obs.epochs.size(); ++k) dt.push_back(obs.epochs[k].time - obs.epochs[k - 1].time);
+  const double interval = dt.empty() ? 0.0 : Percentile(dt, 50);
+  struct Open {
+    GpsTime first, last;
+  };
+  std::map<std::pair<SatId, Signal>, Open> open;
+  std::map<std::pair<SatId, Signal>, std::vector<double>> arcs;
+  auto close = [&](const std::pair<SatId, Signal>& key, const Open& a) {
+    arcs[key].push_back(a.last - a.first + interval);
+  };
+  for (const ObsEpoch& e : obs.epochs) {
+    for (const SatObservation& s : e.sats) {
+      for (const SignalObservation& o : s.signals) {
+        if (!o.has_carrier()) continue;
+        const std::pair<SatId, Signal> key{s.sat, o.signal};
+        auto it = open.find(key);
+        if (it != open.end() && ((o.lli & 1) || e.time - it->second.last > max_gap_s)) {
+          close(key, it->second);
+          open.erase(it);
+          it = open.end();
+        }
+        if (it == open.end()) {
+          open[key] = {e.time, e.time};
+        } else {
+          it->second.last = e.time;
+        }
+      }
+    }
+  }
+  for (const auto& [key, a] : open) close(key, a);
+  std::vector<double> out;
+  for (const auto& [key, v] : arcs) out.insert(out.end(), v.begin(), v.end());
+  return out;
+}
+
 double Percentile(std::vector<double> v, double p) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   if (v.empty()) return std::nan("");
@@ -80,6 +117,7 @@ Result<ReceiverStats> AnalyseReceiver(const std::string& label, const std::strin
       }
     }
   }
+  st.carrier_arcs_s = CarrierArcsS(*full, 1.5 / opt.rate_hz);
   const ObsData obs = Decimate(*full, opt.rate_hz);
   st.epochs = static_cast<int>(obs.epochs.size());
   SppOptions sopt;

@@ -1,6 +1,7 @@
 // `canyon compare-real` on a short urban_canyon_1 simulation beside the real 2021 TST M8T file:
 // the table is recomputed here from the RINEX files by an independent count (tracked
 // satellites per analysed epoch, LLI slips, epochs), and C/N0 rises with elevation.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "core/rinex/rinex_obs.h"
 #include "core/staged_output.h"
+#include "tools/compare_real.h"
 #include "tests/util/run_command.h"
 #include "tests/util/test_data.h"
 
@@ -59,6 +61,13 @@ int LliSlips(const ObsData& obs) {
   }
   return n;
 }
+
+namespace tools_arcs {
+std::vector<double> Sorted(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
+}  // namespace tools_arcs
 
 TEST(CompareReal, ShortSimulationBesideTheRealM8t) {
   const fs::path real_dir = DataPath("real/urbannav_hk_2021_rinex_glio");
@@ -125,6 +134,43 @@ TEST(CompareReal, ShortSimulationBesideTheRealM8t) {
   const std::string md = *ReadFile(out / "compare.md");
   EXPECT_NE(md.find("## What differs"), std::string::npos);
   EXPECT_NE(md.find("| cn0_mean_dbhz | 30-40 |"), std::string::npos);
+  // Carrier arcs: the table's share of carrier time in arcs of >= 10 s lies in [0, 1] and the
+  // mean arc of 20 s of simulation is at most the 20 s run.
+  EXPECT_GE(table["carrier_time_in_arcs/>=10s"].second, 0.0);
+  EXPECT_LE(table["carrier_time_in_arcs/>=10s"].second, 1.0);
+  EXPECT_GT(table["carrier_arc_mean_s/"].first, 0.0);
+  EXPECT_LE(table["carrier_arc_mean_s/"].first, 20.1);
+}
+
+// Carrier arcs on a hand-made 1 Hz file, lengths worked out by hand: G01 slips (LLI) at t = 5,
+// G02 is gone for t = 3-5 and comes back without LLI, C07 has a code but no carrier.
+TEST(CompareReal, CarrierArcsEndAtLliAndAtGapsLongerThanTheLimit) {
+  ObsData obs;
+  const SatId g01{GnssSystem::kGps, 1}, g02{GnssSystem::kGps, 2}, c07{GnssSystem::kBeidou, 7};
+  for (int k = 0; k < 10; ++k) {
+    ObsEpoch e;
+    e.time = GpsTime::FromWeekTow(2158, 1000.0 + k);
+    auto add = [&](SatId sat, bool carrier, bool lli) {
+      SatObservation s;
+      s.sat = sat;
+      SignalObservation o;
+      o.pseudorange_m = 2.2e7;
+      if (carrier) o.carrier_cycles = 1.1e8 + k;
+      o.lli = lli ? 1 : 0;
+      s.signals.push_back(o);
+      e.sats.push_back(s);
+    };
+    add(g01, true, k == 5);
+    if (k < 3 || k > 5) add(g02, true, false);
+    add(c07, false, false);
+    obs.epochs.push_back(e);
+  }
+  // 1.5 s limit: G01 0-4 and 5-9 (5 s each), G02 0-2 (3 s) and 6-9 (4 s).
+  std::vector<double> a = tools_arcs::Sorted(cli::CarrierArcsS(obs, 1.5));
+  EXPECT_EQ(a, (std::vector<double>{3.0, 4.0, 5.0, 5.0}));
+  // A 4 s limit bridges G02's 4 s gap (t = 2 to 6): one arc of 10 s; G01 still ends at its LLI.
+  a = tools_arcs::Sorted(cli::CarrierArcsS(obs, 4.0));
+  EXPECT_EQ(a, (std::vector<double>{5.0, 5.0, 10.0}));
 }
 
 TEST(CompareReal, MissingInputsExitTwo) {
