@@ -49,9 +49,10 @@ Status StagedOutput::Commit() {
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(staging_, ec);
        !ec && it != fs::recursive_directory_iterator(); ++it) {
-    const fs::path rel = fs::relative(it->path(), staging_);
+    // Lexically: fs::relative would resolve a staged symbolic link to its target.
+    const fs::path rel = it->path().lexically_relative(staging_);
     const fs::path dst = final_ / rel;
-    if (it->is_directory()) {
+    if (!it->is_symlink() && it->is_directory()) {
       fs::create_directories(dst, ec);
       continue;
     }

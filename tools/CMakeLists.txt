@@ -23,6 +23,8 @@ canyon_library(canyon_tools
     cmd_compare_real.cc
     compare_real.cc
     compare_real_stats.cc
+    cmd_oracle.cc
+    oracle_dataset.cc
     cmd_bench_rtk.cc
     cmd_scene.cc
     cmd_bench_scene.cc

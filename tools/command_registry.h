@@ -52,6 +52,7 @@ void RegisterEstimateCommand(CommandRegistry& r);
 void RegisterEvaluateCommand(CommandRegistry& r);
 void RegisterUrbanNavCommand(CommandRegistry& r);
 void RegisterCompareRealCommand(CommandRegistry& r);
+void RegisterOracleCommand(CommandRegistry& r);
 void RegisterBenchRtkCommand(CommandRegistry& r);
 void RegisterSceneCommand(CommandRegistry& r);
 void RegisterBenchSceneCommand(CommandRegistry& r);

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   canyon::cli::RegisterEvaluateCommand(registry);
   canyon::cli::RegisterUrbanNavCommand(registry);
   canyon::cli::RegisterCompareRealCommand(registry);
+  canyon::cli::RegisterOracleCommand(registry);
   canyon::cli::RegisterBenchRtkCommand(registry);
   canyon::cli::RegisterSceneCommand(registry);
   canyon::cli::RegisterBenchSceneCommand(registry);

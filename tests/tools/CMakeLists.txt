@@ -1,2 +1,2 @@
-canyon_test(cli_test SOURCES cli_test.cc DEPS canyon_core)
+canyon_test(cli_test SOURCES cli_test.cc oracle_test.cc DEPS canyon_core)
 add_dependencies(cli_test canyon)
