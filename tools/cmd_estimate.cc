@@ -61,6 +61,11 @@ struct EstimateArgs {
   int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // lio, lc, 3dla*
   std::string code_loss = "cauchy";    // 3dla*: --code-loss
   std::string partial_fix = "on";      // 3dla*: --partial-fix
+  double offset_rw_horizontal = tdla::TdlaWindowOptions{}.map_offset_rw_m_per_sqrt_m;  // 3dla*
+  double offset_rw_up = tdla::TdlaWindowOptions{}.drift_rw_up_m_per_sqrt_m;            // 3dla*
+  int min_code_pairs = tdla::TdlaWindowOptions{}.min_epoch_code_pairs;                 // 3dla*
+  int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;                        // 3dla*
+  int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;                       // 3dla*
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -187,7 +192,9 @@ int RunEstimate(EstimateArgs a) {
                             a.doppler_ratio, a.map_offset, a.code_outlier_sigma,
                             a.cold_fix_confirm, a.cold_fix_max_adop, a.vs_map, a.lidar_loss,
                             a.code_loss, a.partial_fix, a.nlos_cn0_margin,
-                            a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin});
+                            a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
+                            a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
+                            a.vs_map_keyframes, a.hold_min_pairs});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -367,6 +374,28 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla-ne: a DD code whose C/N0 (or its master's) is this far below the "
                   "line-of-sight template keeps its carrier, its code sigma grows 10x (dB; 0 = off)")
       ->check(CLI::Range(0.0, 59.9))
+      ->capture_default_str();
+  app->add_option("--offset-rw-horizontal", a->offset_rw_horizontal,
+                  "3dla*: the map offset's random walk east and north (m per sqrt(m) driven)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app->add_option("--offset-rw-up", a->offset_rw_up,
+                  "3dla*: the map offset's random walk up with the drift rate (m per sqrt(m) "
+                  "driven; without the rate the horizontal one)")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  app->add_option("--min-code-pairs", a->min_code_pairs,
+                  "3dla*: an epoch with fewer DD code pairs adds no GNSS factor (the LIO carries it)")
+      ->check(CLI::Range(0, 50))
+      ->capture_default_str();
+  app->add_option("--hold-min-pairs", a->hold_min_pairs,
+                  "3dla*: an epoch with too few pairs for LAMBDA (or too few code pairs) is fixed "
+                  "on its carriers of held chains when it has this many (0 = off)")
+      ->check(CLI::Range(0, 50))
+      ->capture_default_str();
+  app->add_option("--vs-map-keyframes", a->vs_map_keyframes,
+                  "3dla*: with --vs-map fixed, the newest fixed keyframes the map keeps")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   app->add_option("--lio-max-duration", a->lio_max_duration_s, "lio: process only this many seconds (0: all)");
 }

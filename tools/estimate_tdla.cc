@@ -213,6 +213,11 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.code_loss = *lio::RobustLossFromName(in.code_loss);
   req.window.partial_fix = in.partial_fix == "on";
   req.window.nlos.code_deweight_margin_db = in.code_cn0_margin_db;
+  req.window.map_offset_rw_m_per_sqrt_m = in.offset_rw_horizontal;
+  req.window.drift_rw_up_m_per_sqrt_m = in.offset_rw_up;
+  req.window.min_epoch_code_pairs = in.min_code_pairs;
+  req.window.vs.fixed_map_keyframes = in.vs_map_keyframes;
+  req.window.hold_min_pairs = in.hold_min_pairs;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);

@@ -54,6 +54,12 @@ struct TdlaEstimateInputs {
   double nlos_cn0_only_margin_db = tdla::NlosMapOptions{}.cn0_only_margin_db;  // --nlos-cn0-only-margin
   int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
   double code_cn0_margin_db = tdla::NlosMapOptions{}.code_deweight_margin_db;  // --code-cn0-margin
+  // --offset-rw-horizontal, --offset-rw-up (m per sqrt(m) driven), --min-code-pairs
+  double offset_rw_horizontal = tdla::TdlaWindowOptions{}.map_offset_rw_m_per_sqrt_m;
+  double offset_rw_up = tdla::TdlaWindowOptions{}.drift_rw_up_m_per_sqrt_m;
+  int min_code_pairs = tdla::TdlaWindowOptions{}.min_epoch_code_pairs;
+  int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;  // --vs-map-keyframes
+  int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;  // --hold-min-pairs
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

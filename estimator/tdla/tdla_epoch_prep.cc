@@ -41,6 +41,41 @@ void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
   ++st->code_reanchors;
 }
 
+void TdlaWindow::Impl::KeepHeldCarriersOnly(Epoch* ep) const {
+  // The carrier pairs linked to the previous kept epoch's block of a held chain (a link
+  // residual right after the carrier's, see Prepare).
+  std::vector<size_t> keep;
+  for (size_t k = 0; k < ep->ambs.size(); ++k) {
+    const Amb& a = *ep->ambs[k];
+    if (a.linked_to != nullptr && a.on_held_chain) keep.push_back(k);
+  }
+  ep->has_drift = false;
+  ep->real_information = 0.0;
+  ep->code.clear();
+  for (RtkSatRecord& r : ep->sats) r.used = false;
+  if (o.hold_min_pairs <= 0 || static_cast<int>(keep.size()) < o.hold_min_pairs) {
+    ep->res.clear();
+    ep->ambs.clear();
+    return;
+  }
+  std::vector<Residual> res;
+  std::vector<std::unique_ptr<Amb>> ambs;
+  for (size_t k : keep) {
+    std::unique_ptr<Amb>& a = ep->ambs[k];
+    const int carrier = a->res_index;
+    a->res_index = static_cast<int>(res.size());
+    res.push_back(std::move(ep->res[carrier]));
+    res.push_back(std::move(ep->res[carrier + 1]));  // its constant-ambiguity link
+    for (int i : {a->sat_obs, a->master_obs}) {
+      for (RtkSatRecord& r : ep->sats) r.used = r.used || r.sat == ep->sd.obs[i].sat;
+    }
+    ambs.push_back(std::move(a));
+  }
+  ep->res = std::move(res);
+  ep->ambs = std::move(ambs);
+  ep->held_only = true;
+}
+
 TdlaWindow::Impl::MasterChange TdlaWindow::Impl::FindMasterChange(const AmbKey& key,
                                                                   GpsTime t) const {
   const auto [sat, master, freq] = key;
@@ -430,12 +465,11 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     // them, one reflected code would move the solution. The epoch is left to the LIO (also its
     // carriers: with so few signals neither the slip test nor the outlier test can judge
     // them, and keeping the continuing chains' carriers through such epochs drove
-    // urban_canyon_2 seed 3 tens of metres off, session 10).
-    ep->res.clear();
-    ep->ambs.clear();
-    ep->has_drift = false;
-    ep->real_information = 0.0;
-    for (RtkSatRecord& r : ep->sats) r.used = false;
+    // urban_canyon_2 seed 3 tens of metres off, session 10). Except the carriers of held
+    // chains (hold_min_pairs): their integers are known, and a reflection or slip on one
+    // shows as a carrier residual against them.
+    KeepHeldCarriersOnly(ep.get());
+    if (ep->held_only) ++st->held_only_epochs;
   }
   if (ep->code_pairs < 3) ++st->epochs_few_sats;
   ++st->epochs_attached;

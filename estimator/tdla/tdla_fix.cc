@@ -139,7 +139,49 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
       fixable.push_back(am.get());
     }
   }
-  if (static_cast<int>(fixable.size()) < o.min_fix_ambiguities) return;
+  // The fixed solution's bookkeeping: the frame is fixed on these pairs' integers.
+  auto commit = [&](const std::vector<Amb*>& pairs, const std::vector<int64_t>& integers) {
+    ++st->fixes;
+    out.quality = RtkQuality::kFix;
+    for (size_t k = 0; k < pairs.size(); ++k) cur->fixed.emplace_back(pairs[k], static_cast<double>(integers[k]));
+    std::map<SatId, size_t> rec;
+    for (size_t k = 0; k < out.sats.size(); ++k) rec[out.sats[k].sat] = k;
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      const SdObservation& s = ep->sd.obs[pairs[k]->sat_obs];
+      const SdObservation& w = ep->sd.obs[pairs[k]->master_obs];
+      out.sats[rec[s.sat]].fixed_ambiguity[s.frequency] = integers[k];
+      out.sats[rec[w.sat]].fixed_ambiguity[s.frequency] = 0;
+    }
+  };
+  // Held chains (hold_min_pairs): when LAMBDA cannot run (fewer fixable pairs than it needs,
+  // or an epoch of held carriers only) but every fixable pair continues a held chain, and there
+  // are hold_min_pairs of them. Their blocks are tied to the held integers by the links, so the
+  // solved window already is the fixed solution on them; it is taken when every block lies
+  // within kHeldValueTolCycles of its integer and every carrier residual at that integer within
+  // max_fixed_phase_residual_cycles (the fixed solution's test). Not when LAMBDA fails on a
+  // set with new pairs: tried (session 14), it kept urban_canyon_2 seed 2's wrong cold fix at
+  // t = 330 s longer (28 % of the fixed epochs wrong against 21 %) and changed nothing on
+  // urban_canyon_1 seed 1 and urban_canyon_2 seeds 1 and 3.
+  if (ep->held_only || static_cast<int>(fixable.size()) < o.min_fix_ambiguities) {
+    int held = 0;
+    for (const Amb* am : fixable) held += am->on_held_chain ? 1 : 0;
+    if (o.hold_min_pairs <= 0 || held < o.hold_min_pairs || held != static_cast<int>(fixable.size())) return;
+    constexpr double kHeldValueTolCycles = 0.1;
+    std::vector<int64_t> n;
+    for (const Amb* am : fixable) {
+      const double rounded = std::round(am->value);
+      const double r = DdCarrierResidual(am->m, ep->pose_k, ep->pose_k1, rounded, ep->offset);
+      if (std::abs(am->value - rounded) > kHeldValueTolCycles ||
+          !(std::abs(r * am->m.sigma_m / am->m.wavelength_m) <= o.max_fixed_phase_residual_cycles)) {
+        ++st->fixes_rejected;
+        return;
+      }
+      n.push_back(static_cast<int64_t>(rounded));
+    }
+    ++st->held_fixes;
+    commit(fixable, n);
+    return;
+  }
   std::vector<int> amb_cols;
   Eigen::VectorXd a(static_cast<int>(fixable.size()));
   for (size_t k = 0; k < fixable.size(); ++k) {
@@ -249,21 +291,10 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
     ++st->cold_fixes_waiting;
     return;
   }
-  ++st->fixes;
-  out.quality = RtkQuality::kFix;
-  for (size_t k = 0; k < fixable.size(); ++k) {
-    cur->fixed.emplace_back(fixable[k], static_cast<double>(fix->integers(static_cast<int>(k))));
-  }
+  std::vector<int64_t> n;
+  for (size_t k = 0; k < fixable.size(); ++k) n.push_back(fix->integers(static_cast<int>(k)));
+  commit(fixable, n);
   out.p_antenna_enu_m = FrameAntennaWorld(pc.data(), off.data());
-  std::map<SatId, size_t> rec;
-  for (size_t k = 0; k < out.sats.size(); ++k) rec[out.sats[k].sat] = k;
-  for (size_t k = 0; k < fixable.size(); ++k) {
-    const Amb& am = *fixable[k];
-    const SdObservation& s = ep->sd.obs[am.sat_obs];
-    const SdObservation& w = ep->sd.obs[am.master_obs];
-    out.sats[rec[s.sat]].fixed_ambiguity[s.frequency] = fix->integers(static_cast<int>(k));
-    out.sats[rec[w.sat]].fixed_ambiguity[s.frequency] = 0;
-  }
 }
 
 }  // namespace canyon::tdla

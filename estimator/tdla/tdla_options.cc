@@ -50,6 +50,7 @@ bool VsOptions::IsValid(std::string* why) const {
   if (!Positive(sigma_m)) return Fail(why, "vs.sigma_m must be > 0");
   if (!std::isfinite(vs_weight) || vs_weight < 0.0) return Fail(why, "vs_weight must be >= 0");
   if (plane_neighbours < 3) return Fail(why, "vs.plane_neighbours must be >= 3");
+  if (fixed_map_keyframes < 1) return Fail(why, "vs.fixed_map_keyframes must be >= 1");
   if (!Positive(plane_max_distance_m)) return Fail(why, "vs.plane_max_distance_m must be > 0");
   if (!Positive(plane_max_deviation_m)) return Fail(why, "vs.plane_max_deviation_m must be > 0");
   return true;

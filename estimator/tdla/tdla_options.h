@@ -45,6 +45,8 @@ struct VsOptions {
   double vs_weight = 1.0;         // --vs-weight: multiplies the balancing weight (Fig. 11: 0..2.5)
   uint64_t seed = 23;             // the random selection's stream
   VsMap map = VsMap::kFixed;      // --vs-map fixed | lio | nlos (docs/tdla.md: why fixed)
+  // VsMap::kFixed: the fixed keyframes the map holds (the newest; --vs-map-keyframes).
+  int fixed_map_keyframes = 60;
   // Plane of a VS on the NLOS map: the `plane_neighbours` nearest map points, all within
   // `plane_max_distance_m` of the feature and within `plane_max_deviation_m` of their fitted
   // plane (LOAM-style planarity check), else the feature gives no VS.

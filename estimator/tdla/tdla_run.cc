@@ -218,8 +218,14 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"nlos_cn0_only_margin_db", wopt.nlos.cn0_only_margin_db},
                   {"code_deweight_margin_db", wopt.nlos.code_deweight_margin_db},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
+                  {"offset_rw_horizontal_m_per_sqrt_m", wopt.map_offset_rw_m_per_sqrt_m},
+                  {"offset_rw_up_m_per_sqrt_m", wopt.map_offset_drift_rate ? wopt.drift_rw_up_m_per_sqrt_m
+                                                                          : wopt.map_offset_rw_m_per_sqrt_m},
+                  {"min_epoch_code_pairs", wopt.min_epoch_code_pairs},
+                  {"hold_min_pairs", wopt.hold_min_pairs},
                   {"vs_per_frame", wopt.vs.points_per_keyframe},
                   {"vs_map", VsMapName(wopt.vs.map)},
+                  {"vs_map_keyframes", wopt.vs.fixed_map_keyframes},
                   {"lio_window_keyframes", lopt.window_keyframes},
                   {"lidar_loss", lio::RobustLossName(lopt.lidar_loss)},
                   {"ground_patch_window", lopt.features.max_patch_half_window},
@@ -247,6 +253,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                {"vs_candidates", ts.vs_candidates}, {"vs_factors", ts.vs_factors},
                {"cold_fixes_waiting", ts.cold_fixes_waiting},
                {"partial_fixes", ts.partial_fixes},
+               {"held_fixes", ts.held_fixes}, {"held_only_epochs", ts.held_only_epochs},
                {"codes_deweighted", ts.codes_deweighted},
                {"master_changes_bridged", ts.master_changes},
                {"graph_optimisations", ts.graph_optimisations}};

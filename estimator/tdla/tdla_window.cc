@@ -34,6 +34,7 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(fix_max_cn0_deficit_db > 0)) return fail("fix_max_cn0_deficit_db must be > 0");
   if (!(hold_sigma_cycles >= 0)) return fail("hold_sigma_cycles must be >= 0");
   if (min_epoch_code_pairs < 0) return fail("min_epoch_code_pairs must be >= 0");
+  if (hold_min_pairs < 0) return fail("hold_min_pairs must be >= 0");
   if (!(min_success_rate >= 0 && min_success_rate < 1)) return fail("min_success_rate in [0, 1)");
   if (!(max_adop_cycles > 0)) return fail("max_adop_cycles must be > 0");
   if (!(min_lock_s >= 0)) return fail("min_lock_s must be >= 0");

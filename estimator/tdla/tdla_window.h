@@ -119,8 +119,19 @@ struct TdlaWindowOptions {
   // Fix and hold: a validated fix's integers become priors (this sigma, cycles) on the
   // ambiguity chain; 0 = off (each fix stands alone).
   double hold_sigma_cycles = 0.02;
-  // An epoch with fewer DD code pairs than this adds no GNSS factor (the LIO carries it).
+  // An epoch with fewer DD code pairs than this adds no GNSS factor (the LIO carries it)...
   int min_epoch_code_pairs = 4;
+  // ...unless at least hold_min_pairs of its DD carrier pairs continue held chains (fix and
+  // hold, linked to the previous kept epoch without a slip): those carriers (and their links)
+  // stay, its codes and Doppler do not, and when their held integers fit the solved window
+  // (max_fixed_phase_residual_cycles) the epoch is fixed on them. The same holds for an epoch
+  // with too few fixable pairs for LAMBDA whose fixable pairs are all on held chains. A GNSS/INS
+  // receiver keeps its RTK fix through such stretches; 3 pairs give the position in 3D from
+  // the carriers alone. 0 = off (the epoch stays float or LIO-only), the default: with 3,
+  // urban_canyon_1 gained 1.3-1.9 points on every seed and urban_canyon_2 seed 1 doubled, but
+  // urban_canyon_2 seed 2 met a wrong cold fix (21 % of its fixed epochs; docs/tdla.md
+  // "Status (session 14)").
+  int hold_min_pairs = 0;
   int graph_window_nodes = 100;         // pose graph: newest nodes optimised per keyframe
   bool IsValid(std::string* why) const;
 };
@@ -154,7 +165,8 @@ struct TdlaStats {
   int fixes = 0, fix_attempts = 0, fixes_rejected = 0, nlos_excluded = 0, td_slips = 0,
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
       code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0,
-      partial_fixes = 0, master_changes = 0, codes_deweighted = 0;
+      partial_fixes = 0, master_changes = 0, codes_deweighted = 0, held_fixes = 0,
+      held_only_epochs = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

@@ -97,6 +97,7 @@ struct Epoch {
   bool has_drift = false;
   double real_information = 0.0;
   int code_pairs = 0, nlos = 0, slips = 0, td_slips = 0;
+  bool held_only = false;  // too few code pairs: only the carriers of held chains kept
   EpochLink link;
   SdEpoch sd;
   std::vector<TdSignal> td;
@@ -208,6 +209,11 @@ struct TdlaWindow::Impl {
   lambda::LambdaOptions lambda_options;
   ColdFixGate cold_gate;
 
+  static NlosMapOptions FixedMapOptions(const TdlaWindowOptions& opt) {
+    NlosMapOptions m = opt.nlos;
+    m.window_keyframes = opt.vs.fixed_map_keyframes;
+    return m;
+  }
   Impl(const TdlaWindowOptions& opt, const LocalFrame& f, const Eigen::Vector3d& l,
        const lidar::LidarExtrinsic& ex, std::vector<GnssEpochInput> ep, const EphemerisStore* e,
        const ObsHeader& rh, const ObsHeader& bh, const Eigen::Vector3d& pb,
@@ -218,7 +224,7 @@ struct TdlaWindow::Impl {
                      opt.nlos.cn0_template_non_decreasing),
         cn0_provisional(opt.nlos.cn0_template_percentile, opt.nlos.cn0_template_min_samples,
                         opt.nlos.cn0_template_non_decreasing),
-        vs_map(opt.nlos),
+        vs_map(FixedMapOptions(opt)),
         cold_gate(ColdFixOptions{opt.min_fix_ambiguities, opt.cold_fix_confirm_epochs,
                                  opt.cold_fix_max_adop_cycles}) {
     code_loss = lio::MakeRobustLoss(o.code_loss, 1.0);
@@ -256,6 +262,9 @@ struct TdlaWindow::Impl {
     GpsTime chain_start;
   };
   MasterChange FindMasterChange(const AmbKey& key, GpsTime t) const;
+  // An epoch with too few code pairs: its carriers on held chains stay (at least
+  // o.hold_min_pairs of them: Epoch::held_only), everything else leaves.
+  void KeepHeldCarriersOnly(Epoch* ep) const;
   // A third or more of the DD codes beyond the innovation gate, at 3 epochs in a row, and a
   // consistent shift: the frame's map offset moves to what the codes say (code_reanchor.h),
   // its random walk from the previous frame is loosened to the jump and the ambiguity chains

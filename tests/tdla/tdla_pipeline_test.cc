@@ -4,7 +4,9 @@
 // (outage, epochs with 1 and 2 satellites).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,12 +36,11 @@ fs::path TempDir(const std::string& name) {
   return d;
 }
 
-// A 6 s urban_canyon_1 dataset (GNSS 10 Hz, LiDAR 10 Hz, IMU 100 Hz).
-fs::path SimulateShort(const fs::path& dir) {
+// A 6 s (or duration_s) urban_canyon_1 dataset (GNSS 10 Hz, LiDAR 10 Hz, IMU 100 Hz).
+fs::path SimulateShort(const fs::path& dir, int duration_s = 6) {
   const test::CommandResult r = test::RunCanyon(
       "simulate " + (test::SourceRoot() / "scenes/data/urban_canyon_1.yaml").string() +
-      " --duration 6 -o " +
-      dir.string());
+      " --duration " + std::to_string(duration_s) + " -o " + dir.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return dir;
 }
@@ -198,6 +199,80 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
   EXPECT_LT(m.err3d.max, 0.5);  // the LIO carries the outage
   fs::remove_all(data);
   fs::remove_all(out);
+}
+
+// Fix and hold through a stretch with too few satellites for a fix of its own: from t = 5 s
+// the rover RINEX keeps only the satellites of 3 DD pairs fixed just before (their masters and
+// the highest fixed satellites; fewer than the 4 code pairs an epoch needs and the 4 pairs
+// LAMBDA needs), all of them on chains held since the first fix.
+// With hold_min_pairs = 3 those epochs stay fixed on the held integers, within 15 cm of the
+// truth and with the true integers; with 0 (the default) they are left to the LIO.
+TEST(TdlaPipeline, HeldChainsKeepTheFixThroughFewSatellites) {
+  const fs::path data = SimulateShort(TempDir("hdata"), 8);
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  const fs::path clean = RunInto(req, "", "hclean");
+  // The pairs fixed at t0 + 4.9 s, per system its master and its fixed satellites, highest
+  // first; 3 pairs from the system with the most, then the other.
+  auto rows = ReadSatellitesCsv(clean / "satellites.csv");
+  ASSERT_TRUE(rows.ok()) << rows.error().ToString();
+  auto rover = ReadRinexObs((data / "gnss" / "rover.obs").string());
+  ASSERT_TRUE(rover.ok()) << rover.error().ToString();
+  const GpsTime t_cut = rover->epochs.front().time.PlusSeconds(5.0);
+  std::map<GnssSystem, std::optional<SatId>> master;
+  std::map<GnssSystem, std::vector<std::pair<double, SatId>>> fixed;
+  for (const SatelliteRow& r : *rows) {
+    if (std::abs(r.time - t_cut.PlusSeconds(-0.1)) > 1e-3 || !r.fixed_ambiguity[0]) continue;
+    if (r.master[0] && *r.master[0] == r.sat) master[r.sat.system] = r.sat;
+    else fixed[r.sat.system].push_back({r.elevation_deg, r.sat});
+  }
+  std::vector<GnssSystem> systems;
+  for (auto& [system, v] : fixed) {
+    std::sort(v.rbegin(), v.rend());
+    if (master[system]) systems.push_back(system);
+  }
+  std::sort(systems.begin(), systems.end(),
+            [&](GnssSystem a, GnssSystem b) { return fixed[a].size() > fixed[b].size(); });
+  std::set<SatId> keep;
+  int pairs = 0;
+  for (GnssSystem system : systems) {
+    for (size_t k = 0; k < fixed[system].size() && pairs < 3; ++k, ++pairs) {
+      keep.insert(*master[system]);
+      keep.insert(fixed[system][k].second);
+    }
+  }
+  ASSERT_EQ(pairs, 3);
+  for (ObsEpoch& e : rover->epochs) {
+    if (e.time < t_cut) continue;
+    std::erase_if(e.sats, [&](const SatObservation& s) { return keep.count(s.sat) == 0; });
+  }
+  ASSERT_TRUE(WriteRinexObs304(*rover, (data / "gnss" / "rover_four.obs").string()).ok());
+  const std::string four = (data / "gnss" / "rover_four.obs").string();
+  auto fixed_after_cut = [&](const fs::path& out) {
+    auto pos = ReadPosFile(out / "solution.pos");
+    EXPECT_TRUE(pos.ok());
+    int n = 0, fix = 0;
+    for (const PosRecord& p : pos.ok() ? pos->records : std::vector<PosRecord>{}) {
+      if (p.time < t_cut) continue;
+      ++n;
+      fix += p.quality == 1;
+    }
+    EXPECT_GE(n, 25);
+    return n > 0 ? static_cast<double>(fix) / n : 0.0;
+  };
+  req.window.hold_min_pairs = 3;
+  const fs::path held = RunInto(req, four, "hheld");
+  EXPECT_GE(fixed_after_cut(held), 0.9);
+  const Metrics m = EvaluateRun(held, data);
+  EXPECT_EQ(m.wrong_fixed_epochs, 0);
+  // 3 pairs are a weak geometry for the carriers' own errors (phase centre, multipath): the
+  // fixed epochs' worst 3D error was 0.112 m here, 0.077 m in the run with every satellite.
+  EXPECT_LT(m.err3d_fixed.max, 0.15) << "clean run: " << EvaluateRun(clean, data).err3d_fixed.max;
+  req.window.hold_min_pairs = 0;
+  const fs::path off = RunInto(req, four, "hoff");
+  EXPECT_EQ(fixed_after_cut(off), 0.0);
+  for (const fs::path& d : {data, clean, held, off}) fs::remove_all(d);
 }
 
 // An NLOS the map misses looks like a pseudorange with metres of excess delay on one satellite.
@@ -407,6 +482,10 @@ TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   o = {};
   o.cold_fix_confirm_epochs = 0;
   EXPECT_FALSE(o.IsValid(&why));
+  o = {};
+  o.vs.fixed_map_keyframes = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("fixed_map_keyframes"), std::string::npos);
   TdlaRunRequest req;
   req.dataset = "/nonexistent/dataset";
   req.out = TempDir("bad").string();
