@@ -89,8 +89,10 @@ Result<OracleCounts> MakeOracleDataset(const OracleOptions& o) {
   if (!fs::exists(truth_path)) {
     return NotFound("no simulator truth (an oracle needs a simulated dataset)", truth_path.string());
   }
-  if (fs::exists(o.out) && fs::weakly_canonical(o.out) == fs::weakly_canonical(ds)) {
-    return BadInput("the output folder is the dataset itself", o.out);
+  // Not the dataset itself nor inside it (the links would take in the output).
+  const fs::path rel = fs::weakly_canonical(o.out).lexically_relative(fs::weakly_canonical(ds));
+  if (!rel.empty() && *rel.begin() != "..") {
+    return BadInput("the output folder is the dataset or inside it", o.out);
   }
   Result<std::map<TruthKey, TruthSignal>> truth = ReadTruth(truth_path);
   if (!truth) return truth.error();

@@ -94,6 +94,10 @@ TEST(Oracle, DropsNlosAndCleansLineOfSightCodes) {
   EXPECT_EQ(*ReadFile(out / "truth/gnss.csv"), *ReadFile(data / "truth/gnss.csv"));
   const std::string report = *ReadFile(out / "oracle.json");
   EXPECT_NE(report.find("\"nlos_dropped\": " + std::to_string(nlos_in)), std::string::npos) << report;
+  // Into the dataset itself: exit 2, nothing written there.
+  const CommandResult inside = RunCanyon("oracle " + data.string() + " -o " + (data / "o").string());
+  EXPECT_EQ(inside.status, 2) << inside.output;
+  EXPECT_FALSE(fs::exists(data / "o"));
   // Without the truth: exit 2, naming the file, and no output folder.
   fs::remove(data / "truth/gnss.csv");
   const fs::path none = dir / "none";
