@@ -41,6 +41,7 @@ canyon_library(canyon_core
     evaluation/truth_track_trajectory.cc
     evaluation/truth_track_llh.cc
     evaluation/ambiguity_truth.cc
+    evaluation/gnss_truth_key.cc
     evaluation/metrics.cc
     evaluation/evaluate.cc
     evaluation/nlos_metrics.cc

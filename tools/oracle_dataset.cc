@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/evaluation/csv_table.h"
+#include "core/evaluation/gnss_truth_key.h"
 #include "core/rinex/rinex_obs.h"
 #include "core/signals.h"
 #include "core/staged_output.h"
@@ -29,31 +29,21 @@ int64_t Ms(GpsTime t) { return static_cast<int64_t>(std::llround(static_cast<dou
 Result<std::map<TruthKey, TruthSignal>> ReadTruth(const fs::path& csv) {
   Result<CsvTable> t = CsvTable::Read(csv);
   if (!t) return t.error();
+  const GnssTruthColumns cols = GnssTruthColumns::Of(*t);
   std::map<std::string, int> col;
-  for (const char* name : {"week", "tow", "sat", "signal", "class", "code_mp_m", "phase_mp_m"}) {
-    col[name] = t->Column(name);
-    if (col[name] < 0) return BadInput(std::string("no column '") + name + "'", csv.string());
+  for (const char* name : {"class", "code_mp_m", "phase_mp_m"}) col[name] = t->Column(name);
+  if (!cols.ok() || col["class"] < 0 || col["code_mp_m"] < 0 || col["phase_mp_m"] < 0) {
+    return BadInput("needs the columns week, tow, sat, class, code_mp_m, phase_mp_m", csv.string(), 1);
   }
   std::map<TruthKey, TruthSignal> out;
   for (size_t r = 0; r < t->rows().size(); ++r) {
-    const auto& row = t->rows()[r];
-    Result<int64_t> week = t->Integer(r, col["week"]);
-    if (!week) return week.error();
-    Result<double> tow = t->Number(r, col["tow"]);
-    if (!tow) return tow.error();
+    Result<GnssTruthKey> key = ReadGnssTruthKey(*t, r, cols);
+    if (!key) return key.error();
     Result<double> cmp = t->Number(r, col["code_mp_m"]);
     if (!cmp) return cmp.error();
     Result<double> pmp = t->Number(r, col["phase_mp_m"]);
     if (!pmp) return pmp.error();
-    const std::optional<SatId> sat = SatId::Parse(row[col["sat"]]);
-    const std::string& sig = row[col["signal"]];
-    if (!sat || sig.empty()) {
-      return BadInput("line " + std::to_string(t->LineOf(r)) + ": satellite '" + row[col["sat"]] +
-                          "' or signal '" + sig + "' not understood",
-                      csv.string());
-    }
-    const GpsTime time = GpsTime::FromWeekTow(static_cast<int>(*week), *tow);
-    out[{Ms(time), sat->Index(), sig[0]}] = {row[col["class"]], *cmp, *pmp};
+    out[{Ms(key->time), key->sat.Index(), key->band}] = {t->rows()[r][col["class"]], *cmp, *pmp};
   }
   return out;
 }

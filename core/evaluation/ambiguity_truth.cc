@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdlib>
 
+#include "core/evaluation/gnss_truth_key.h"
 #include "core/evaluation/csv_table.h"
 
 namespace canyon {
@@ -23,29 +24,18 @@ Result<std::map<AmbiguityTruth::Key, AmbiguityTruth::Series>> AmbiguityTruth::Re
   auto table = CsvTable::Read(csv);
   if (!table.ok()) return table.error();
   const CsvTable& t = *table;
-  const int c_week = t.Column("week"), c_tow = t.Column("tow"), c_sat = t.Column("sat");
-  const int c_amb = t.Column("ambiguity"), c_sig = t.Column("signal");
-  if (c_week < 0 || c_tow < 0 || c_sat < 0 || c_amb < 0) {
+  const GnssTruthColumns cols = GnssTruthColumns::Of(t);
+  const int c_amb = t.Column("ambiguity");
+  if (!cols.ok() || c_amb < 0) {
     return BadInput("needs the columns week, tow, sat, ambiguity", csv.string(), 1);
   }
   std::map<Key, Series> out;
   for (size_t i = 0; i < t.rows().size(); ++i) {
-    auto week = t.Integer(i, c_week);
-    auto tow = t.Number(i, c_tow);
+    auto key = ReadGnssTruthKey(t, i, cols);
+    if (!key.ok()) return key.error();
     auto amb = t.Integer(i, c_amb);
-    if (!week.ok()) return week.error();
-    if (!tow.ok()) return tow.error();
     if (!amb.ok()) return amb.error();
-    const std::string& sat_text = t.rows()[i][c_sat];
-    auto sat = SatId::Parse(sat_text);
-    if (!sat) return BadInput("bad satellite id '" + sat_text + "'", csv.string(), t.LineOf(i), "sat");
-    char band = '1';
-    if (c_sig >= 0 && c_sig < static_cast<int>(t.rows()[i].size())) {
-      const char b = BandOfSignalCode(t.rows()[i][c_sig]);
-      if (b != 0) band = b;
-    }
-    const GpsTime time = GpsTime::FromWeekTow(static_cast<int>(*week), *tow);
-    out[{sat->Index(), band}].emplace_back(time.ns(), *amb);
+    out[{key->sat.Index(), key->band}].emplace_back(key->time.ns(), *amb);
   }
   for (auto& [k, s] : out) std::sort(s.begin(), s.end());
   return out;

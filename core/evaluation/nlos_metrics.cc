@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/evaluation/ambiguity_truth.h"
+#include "core/evaluation/gnss_truth_key.h"
 #include "core/evaluation/csv_table.h"
 
 namespace canyon {
@@ -36,35 +37,22 @@ Result<NlosScores> ScoreNlos(const std::vector<SatelliteRow>& rows,
   auto table = CsvTable::Read(truth_gnss_csv);
   if (!table.ok()) return table.error();
   const CsvTable& t = *table;
-  const int c_week = t.Column("week"), c_tow = t.Column("tow"), c_sat = t.Column("sat");
-  const int c_cls = t.Column("class"), c_sig = t.Column("signal");
-  if (c_week < 0 || c_tow < 0 || c_sat < 0 || c_cls < 0) {
+  const GnssTruthColumns cols = GnssTruthColumns::Of(t);
+  const int c_cls = t.Column("class");
+  if (!cols.ok() || c_cls < 0) {
     return BadInput("needs the columns week, tow, sat, class", truth_gnss_csv.string(), 1);
   }
   // time ns -> satellite index -> class of the lowest band.
   std::map<int64_t, std::map<int, Entry>> truth;
   for (size_t i = 0; i < t.rows().size(); ++i) {
-    auto week = t.Integer(i, c_week);
-    if (!week.ok()) return week.error();
-    auto tow = t.Number(i, c_tow);
-    if (!tow.ok()) return tow.error();
+    auto key = ReadGnssTruthKey(t, i, cols);
+    if (!key.ok()) return key.error();
     const auto& row = t.rows()[i];
-    if (c_cls >= static_cast<int>(row.size()) || c_sat >= static_cast<int>(row.size())) {
+    if (c_cls >= static_cast<int>(row.size())) {
       return BadInput("row too short", truth_gnss_csv.string(), t.LineOf(i));
     }
-    auto sat = SatId::Parse(row[c_sat]);
-    if (!sat) {
-      return BadInput("bad satellite id '" + row[c_sat] + "'", truth_gnss_csv.string(),
-                      t.LineOf(i), "sat");
-    }
-    char band = '1';
-    if (c_sig >= 0 && c_sig < static_cast<int>(row.size())) {
-      const char b = BandOfSignalCode(row[c_sig]);
-      if (b != 0) band = b;
-    }
-    const int64_t ns = GpsTime::FromWeekTow(static_cast<int>(*week), *tow).ns();
-    Entry& e = truth[ns][sat->Index()];
-    if (e.band == 0 || band < e.band) e = {ParseClass(row[c_cls]), band};
+    Entry& e = truth[key->time.ns()][key->sat.Index()];
+    if (e.band == 0 || key->band < e.band) e = {ParseClass(row[c_cls]), key->band};
   }
   NlosScores s;
   for (const SatelliteRow& r : rows) {

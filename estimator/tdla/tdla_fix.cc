@@ -28,6 +28,13 @@ struct MasterVotes {
   }
 };
 
+// |DD carrier residual| (cycles) of a pair at integer n on the poses pk, pc and offset off: the
+// fixed solution's test against max_fixed_phase_residual_cycles.
+double FixedPhaseResidualCycles(const Amb& am, const double* pk, const double* pc, double n,
+                                const double* off) {
+  return std::abs(DdCarrierResidual(am.m, pk, pc, n, off) * am.m.sigma_m / am.m.wavelength_m);
+}
+
 }  // namespace
 
 void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
@@ -170,9 +177,9 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
     std::vector<int64_t> n;
     for (const Amb* am : fixable) {
       const double rounded = std::round(am->value);
-      const double r = DdCarrierResidual(am->m, ep->pose_k, ep->pose_k1, rounded, ep->offset);
       if (std::abs(am->value - rounded) > kHeldValueTolCycles ||
-          !(std::abs(r * am->m.sigma_m / am->m.wavelength_m) <= o.max_fixed_phase_residual_cycles)) {
+          !(FixedPhaseResidualCycles(*am, ep->pose_k, ep->pose_k1, rounded, ep->offset) <=
+            o.max_fixed_phase_residual_cycles)) {
         ++st->fixes_rejected;
         return;
       }
@@ -272,10 +279,8 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   const double* offp = ep->offset != nullptr ? off.data() : nullptr;
   double worst = 0.0;
   for (size_t k = 0; k < fixable.size(); ++k) {
-    const Amb& am = *fixable[k];
-    const double r = DdCarrierResidual(am.m, pk.data(), pc.data(),
-                                       static_cast<double>(fix->integers(static_cast<int>(k))), offp);
-    worst = std::max(worst, std::abs(r * am.m.sigma_m / am.m.wavelength_m));
+    worst = std::max(worst, FixedPhaseResidualCycles(*fixable[k], pk.data(), pc.data(),
+                                                     static_cast<double>(fix->integers(static_cast<int>(k))), offp));
   }
   if (!(worst <= o.max_fixed_phase_residual_cycles)) {
     ++st->fixes_rejected;
