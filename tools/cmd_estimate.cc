@@ -66,6 +66,7 @@ struct EstimateArgs {
   int min_code_pairs = tdla::TdlaWindowOptions{}.min_epoch_code_pairs;                 // 3dla*
   int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;                        // 3dla*
   int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;                       // 3dla*
+  int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;         // 3dla*
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -194,7 +195,7 @@ int RunEstimate(EstimateArgs a) {
                             a.code_loss, a.partial_fix, a.nlos_cn0_margin,
                             a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
                             a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
-                            a.vs_map_keyframes, a.hold_min_pairs});
+                            a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -391,6 +392,11 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--hold-min-pairs", a->hold_min_pairs,
                   "3dla*: an epoch with too few pairs for LAMBDA (or too few code pairs) is fixed "
                   "on its carriers of held chains when it has this many (0 = off)")
+      ->check(CLI::Range(0, 50))
+      ->capture_default_str();
+  app->add_option("--cold-fix-min-pairs", a->cold_fix_min_pairs,
+                  "3dla*: a fix without held integers under it, more than 5 s after the last fix, "
+                  "needs this many DD carrier pairs in its epoch (0 = no limit)")
       ->check(CLI::Range(0, 50))
       ->capture_default_str();
   app->add_option("--vs-map-keyframes", a->vs_map_keyframes,

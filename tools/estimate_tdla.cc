@@ -218,6 +218,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.min_epoch_code_pairs = in.min_code_pairs;
   req.window.vs.fixed_map_keyframes = in.vs_map_keyframes;
   req.window.hold_min_pairs = in.hold_min_pairs;
+  req.window.cold_fix_min_ambiguities = in.cold_fix_min_pairs;
   auto r = tdla::RunTdlaOnDataset(req);
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);

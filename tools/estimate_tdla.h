@@ -60,6 +60,7 @@ struct TdlaEstimateInputs {
   int min_code_pairs = tdla::TdlaWindowOptions{}.min_epoch_code_pairs;
   int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;  // --vs-map-keyframes
   int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;  // --hold-min-pairs
+  int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;  // --cold-fix-min-pairs
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

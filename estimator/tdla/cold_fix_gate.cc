@@ -3,14 +3,16 @@
 namespace canyon::tdla {
 
 bool ColdFixGate::Accept(const std::vector<FixCandidatePair>& pairs, double adop_cycles,
-                         GpsTime t) {
+                         GpsTime t, int epoch_pairs) {
   int held = 0;
   for (const FixCandidatePair& p : pairs) held += p.on_held_chain ? 1 : 0;
   if (held >= options_.min_pairs) {  // warm: the hold carries the integers
     count_ = 0;
     return true;
   }
-  if (!(adop_cycles <= options_.max_adop_cycles)) {
+  const bool recent = has_fix_ && t - last_fix_ <= options_.recent_fix_s;
+  if ((!recent && epoch_pairs < options_.min_cold_ambiguities) ||
+      !(adop_cycles <= options_.max_adop_cycles)) {
     count_ = 0;
     return false;
   }

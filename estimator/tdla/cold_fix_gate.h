@@ -9,7 +9,19 @@
 //     P_s <= (2 Phi(1 / (2 ADOP)) - 1)^n), and
 //   - the same integers on the pairs it shares with the previous frame's candidate for
 //     confirm_frames consecutive frames (an integer set that follows a drifting float changes
-//     from frame to frame).
+//     from frame to frame), and
+//   - at least min_cold_ambiguities DD carrier pairs in its epoch (fixable or not: they all
+//     shape the float), unless a fix was taken within recent_fix_s.
+//     The ratio test's failure rate at a fixed critical value grows as the number of
+//     ambiguities falls (Verhagen & Teunissen 2013, the fixed-failure-rate ratio test: the
+//     critical value depends on n), and a float biased by code multipath makes that worse: a
+//     common position error maps into integers that still fit each other when few pairs are
+//     left beside the 3 position unknowns. Long after the last fix the float rests on the codes
+//     alone; shortly after one it carries the fixed solution through the LIO. urban_canyon_2
+//     seed 2 fixed wrongly from scratch in an epoch of 6 pairs 266 s after its last fix (ratio
+//     3.66, ADOP 0.39, float 1.06 m off); the correct cold fixes of the session-14 runs had 8 or
+//     more except one of 5 pairs 1.3 s after a fix (docs/tdla.md "Status (session 15)").
+//     RTKLIB demo5 has the same kind of knob (pos2-minfixsats).
 // A warm fix (held integers under it) passes at once. Not in the paper, which does not hold.
 #pragma once
 
@@ -27,6 +39,8 @@ struct ColdFixOptions {
   int confirm_frames = 1;          // 1 = at once
   double max_adop_cycles = 1e9;    // no limit by default
   double max_frame_gap_s = 0.15;   // consecutive: candidates at most this far apart (10 Hz)
+  int min_cold_ambiguities = 0;    // a cold fix needs this many pairs in its epoch (0: any)...
+  double recent_fix_s = 5.0;       // ...unless a fix was taken at most this long before
 };
 
 struct FixCandidatePair {
@@ -38,16 +52,26 @@ struct FixCandidatePair {
 class ColdFixGate {
  public:
   explicit ColdFixGate(const ColdFixOptions& options) : options_(options) {}
-  // True when the fix may be taken: warm, or cold and within the ADOP limit and confirmed.
-  bool Accept(const std::vector<FixCandidatePair>& pairs, double adop_cycles, GpsTime t);
+  // True when the fix may be taken: warm, or cold, large enough, within the ADOP limit and
+  // confirmed.
+  // epoch_pairs: the DD carrier pairs of the epoch, fixable or not.
+  bool Accept(const std::vector<FixCandidatePair>& pairs, double adop_cycles, GpsTime t,
+              int epoch_pairs);
   // Frames the current cold candidate has been repeated (0 = none waiting).
   int count() const { return count_; }
+  // A fix was taken at t (any kind: warm, cold or on held chains).
+  void NoteFix(GpsTime t) {
+    last_fix_ = t;
+    has_fix_ = true;
+  }
 
  private:
   ColdFixOptions options_;
   std::map<std::tuple<int, int, int>, int64_t> integers_;
   GpsTime t_;
   int count_ = 0;
+  GpsTime last_fix_;
+  bool has_fix_ = false;
 };
 
 }  // namespace canyon::tdla

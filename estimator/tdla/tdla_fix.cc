@@ -149,6 +149,7 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
   // The fixed solution's bookkeeping: the frame is fixed on these pairs' integers.
   auto commit = [&](const std::vector<Amb*>& pairs, const std::vector<int64_t>& integers) {
     ++st->fixes;
+    cold_gate.NoteFix(ep->t);
     out.quality = RtkQuality::kFix;
     for (size_t k = 0; k < pairs.size(); ++k) cur->fixed.emplace_back(pairs[k], static_cast<double>(integers[k]));
     std::map<SatId, size_t> rec;
@@ -292,7 +293,7 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
     candidate.push_back({am.key, fix->integers(static_cast<int>(k)),
                          am.on_held_chain});
   }
-  if (!cold_gate.Accept(candidate, fix->adop_cycles, ep->t)) {
+  if (!cold_gate.Accept(candidate, fix->adop_cycles, ep->t, static_cast<int>(ep->ambs.size()))) {
     ++st->cold_fixes_waiting;
     return;
   }

@@ -236,7 +236,9 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"partial_fix", wopt.partial_fix},
                   {"max_code_residual_sigma", wopt.max_code_residual_sigma},
                   {"cold_fix_confirm_epochs", wopt.cold_fix_confirm_epochs},
-                  {"cold_fix_max_adop_cycles", wopt.cold_fix_max_adop_cycles}};
+                  {"cold_fix_max_adop_cycles", wopt.cold_fix_max_adop_cycles},
+                  {"cold_fix_min_ambiguities", wopt.cold_fix_min_ambiguities},
+                  {"cold_fix_recent_s", wopt.cold_fix_recent_s}};
   j["frames"] = outs.size();
   j["keyframes"] = ls.keyframes;
   j["fixed"] = summary.fixed;

@@ -40,6 +40,8 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(min_lock_s >= 0)) return fail("min_lock_s must be >= 0");
   if (cold_fix_confirm_epochs < 1) return fail("cold_fix_confirm_epochs must be >= 1");
   if (!(cold_fix_max_adop_cycles > 0)) return fail("cold_fix_max_adop_cycles must be > 0");
+  if (cold_fix_min_ambiguities < 0) return fail("cold_fix_min_ambiguities must be >= 0");
+  if (!(cold_fix_recent_s >= 0)) return fail("cold_fix_recent_s must be >= 0");
   return true;
 }
 

@@ -116,6 +116,11 @@ struct TdlaWindowOptions {
   // did better on urban_canyon_1, docs/tdla.md).
   int cold_fix_confirm_epochs = 1;
   double cold_fix_max_adop_cycles = 0.4;
+  // ...and at least this many DD carrier pairs in its epoch (0 = no limit) unless a fix was
+  // taken within cold_fix_recent_s (the float then carries it by the LIO): it closes the
+  // wrong cold fix of urban_canyon_2 seed 2 that kept hold_min_pairs off in session 14.
+  int cold_fix_min_ambiguities = 7;
+  double cold_fix_recent_s = 5.0;
   // Fix and hold: a validated fix's integers become priors (this sigma, cycles) on the
   // ambiguity chain; 0 = off (each fix stands alone).
   double hold_sigma_cycles = 0.02;
@@ -127,11 +132,10 @@ struct TdlaWindowOptions {
   // (max_fixed_phase_residual_cycles) the epoch is fixed on them. The same holds for an epoch
   // with too few fixable pairs for LAMBDA whose fixable pairs are all on held chains. A GNSS/INS
   // receiver keeps its RTK fix through such stretches; 3 pairs give the position in 3D from
-  // the carriers alone. 0 = off (the epoch stays float or LIO-only), the default: with 3,
-  // urban_canyon_1 gained 1.3-1.9 points on every seed and urban_canyon_2 seed 1 doubled, but
-  // urban_canyon_2 seed 2 met a wrong cold fix (21 % of its fixed epochs; docs/tdla.md
-  // "Status (session 14)").
-  int hold_min_pairs = 0;
+  // the carriers alone. 0 = off (the epoch stays float or LIO-only). With 3 (the default since
+  // session 15, with cold_fix_min_ambiguities) urban_canyon_1 gained 1.3-1.9 points on every
+  // seed and urban_canyon_2 seed 1 doubled (docs/tdla.md "Status (session 15)").
+  int hold_min_pairs = 3;
   int graph_window_nodes = 100;         // pose graph: newest nodes optimised per keyframe
   bool IsValid(std::string* why) const;
 };

@@ -226,7 +226,8 @@ struct TdlaWindow::Impl {
                         opt.nlos.cn0_template_non_decreasing),
         vs_map(FixedMapOptions(opt)),
         cold_gate(ColdFixOptions{opt.min_fix_ambiguities, opt.cold_fix_confirm_epochs,
-                                 opt.cold_fix_max_adop_cycles}) {
+                                 opt.cold_fix_max_adop_cycles, 0.15,
+                                 opt.cold_fix_min_ambiguities, opt.cold_fix_recent_s}) {
     code_loss = lio::MakeRobustLoss(o.code_loss, 1.0);
     vs_extrinsic.q_body_lidar = Eigen::Quaterniond(ex.R_lidar_to_body).normalized();
     vs_extrinsic.t_body_lidar_m = ex.p_lidar_in_body_m;

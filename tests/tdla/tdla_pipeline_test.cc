@@ -13,6 +13,7 @@
 #include <iterator>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -206,7 +207,7 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
 // the highest fixed satellites; fewer than the 4 code pairs an epoch needs and the 4 pairs
 // LAMBDA needs), all of them on chains held since the first fix.
 // With hold_min_pairs = 3 those epochs stay fixed on the held integers, within 15 cm of the
-// truth and with the true integers; with 0 (the default) they are left to the LIO.
+// truth and with the true integers (3 is the default); with 0 they are left to the LIO.
 TEST(TdlaPipeline, HeldChainsKeepTheFixThroughFewSatellites) {
   const fs::path data = SimulateShort(TempDir("hdata"), 8);
   TdlaRunRequest req;
@@ -273,6 +274,44 @@ TEST(TdlaPipeline, HeldChainsKeepTheFixThroughFewSatellites) {
   const fs::path off = RunInto(req, four, "hoff");
   EXPECT_EQ(fixed_after_cut(off), 0.0);
   for (const fs::path& d : {data, clean, held, off}) fs::remove_all(d);
+}
+
+// The cold-fix gate's pair count (cold_fix_min_ambiguities) on a short run whose fixes all
+// follow its first, cold one: above the largest epoch's DD carrier pairs nothing is fixed; at
+// the smallest count of an epoch with a fix the run is the same as with no limit.
+TEST(TdlaPipeline, ColdFixNeedsThePairsOfItsEpoch) {
+  const fs::path data = SimulateShort(TempDir("cdata"), 6);
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  req.window.cold_fix_min_ambiguities = 0;
+  const fs::path free_run = RunInto(req, "", "cfree");
+  // tdla_epochs.csv: quality (1 = fixed) and num_ambiguities per frame.
+  int fixed = 0, most = 0, fewest_fixed = 1000;
+  {
+    std::ifstream in(free_run / "tdla_epochs.csv");
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      ASSERT_GE(f.size(), 5u) << line;
+      const int quality = std::stoi(f[2]), pairs = std::stoi(f[4]);
+      most = std::max(most, pairs);
+      if (quality == 1) ++fixed, fewest_fixed = std::min(fewest_fixed, pairs);
+    }
+  }
+  ASSERT_GT(fixed, 10);
+  auto fixed_epochs = [&](const fs::path& out) { return EvaluateRun(out, data).fixed_epochs; };
+  req.window.cold_fix_min_ambiguities = most + 1;
+  const fs::path none = RunInto(req, "", "cnone");
+  EXPECT_EQ(fixed_epochs(none), 0);
+  req.window.cold_fix_min_ambiguities = fewest_fixed;
+  const fs::path same = RunInto(req, "", "csame");
+  EXPECT_EQ(fixed_epochs(same), fixed_epochs(free_run));
+  EXPECT_EQ(fixed_epochs(free_run), fixed);
+  for (const fs::path& d : {data, free_run, none, same}) fs::remove_all(d);
 }
 
 // An NLOS the map misses looks like a pseudorange with metres of excess delay on one satellite.
@@ -482,6 +521,14 @@ TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   o = {};
   o.cold_fix_confirm_epochs = 0;
   EXPECT_FALSE(o.IsValid(&why));
+  o = {};
+  o.cold_fix_min_ambiguities = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("cold_fix_min_ambiguities"), std::string::npos);
+  o = {};
+  o.cold_fix_recent_s = -0.1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("cold_fix_recent_s"), std::string::npos);
   o = {};
   o.vs.fixed_map_keyframes = 0;
   EXPECT_FALSE(o.IsValid(&why));
