@@ -19,8 +19,9 @@
 //     left beside the 3 position unknowns. Long after the last fix the float rests on the codes
 //     alone; shortly after one it carries the fixed solution through the LIO. urban_canyon_2
 //     seed 2 fixed wrongly from scratch in an epoch of 6 pairs 266 s after its last fix (ratio
-//     3.66, ADOP 0.39, float 1.06 m off); the correct cold fixes of the session-14 runs had 8 or
-//     more except one of 5 pairs 1.3 s after a fix (docs/tdla.md "Status (session 15)").
+//     3.66, ADOP 0.39, float 1.06 m off); the correct cold fixes that opened fixed stretches after
+//     gaps of more than 3 s in the session-14 runs came in epochs of 8 or more pairs, and one of
+//     5 pairs came 1.3 s after a fix (docs/tdla.md "Status (session 15)").
 //     RTKLIB demo5 has the same kind of knob (pos2-minfixsats).
 // A warm fix (held integers under it) passes at once. Not in the paper, which does not hold.
 #pragma once
