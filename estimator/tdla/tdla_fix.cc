@@ -112,8 +112,7 @@ void TdlaWindow::Impl::Solved(ceres::Problem* problem, TdlaStats* st) {
     }
   }
   // Information of the window (all blocks, tangent space).
-  std::vector<double*> blocks;
-  problem->GetParameterBlocks(&blocks);
+  std::vector<double*> blocks = ParameterBlocksInResidualOrder(problem);
   Result<WindowInformation> wi = ComputeInformation(problem, blocks, {});
   if (!wi) return;
   std::map<const double*, int> col;

@@ -1,5 +1,7 @@
 #include "estimator/tdla/window_information.h"
 
+#include <set>
+
 #include <ceres/crs_matrix.h>
 #include <ceres/problem.h>
 
@@ -45,6 +47,20 @@ Result<WindowInformation> ComputeInformation(
     }
   }
   return out;
+}
+
+std::vector<double*> ParameterBlocksInResidualOrder(ceres::Problem* problem) {
+  std::vector<ceres::ResidualBlockId> rows;
+  problem->GetResidualBlocks(&rows);  // in the order they were added
+  std::vector<double*> blocks, of_row;
+  std::set<const double*> seen;
+  for (ceres::ResidualBlockId id : rows) {
+    problem->GetParameterBlocksForResidualBlock(id, &of_row);
+    for (double* b : of_row) {
+      if (seen.insert(b).second) blocks.push_back(b);
+    }
+  }
+  return blocks;
 }
 
 }  // namespace canyon::tdla

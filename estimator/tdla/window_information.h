@@ -30,4 +30,11 @@ Result<WindowInformation> ComputeInformation(
     ceres::Problem* problem, const std::vector<double*>& parameter_blocks,
     const std::vector<ceres::internal::ResidualBlock*>& residual_blocks);
 
+// The problem's parameter blocks that residuals use, in the order the residual blocks (as
+// added) first use them. Problem::GetParameterBlocks lists them by pointer value, so H's
+// columns, and with them LDLT's rounding, would follow the heap layout: the same run gave
+// other LAMBDA ratios and, after minutes, other positions with its standard output going to a
+// file instead of /dev/null (docs/tdla.md "Status (session 15)").
+std::vector<double*> ParameterBlocksInResidualOrder(ceres::Problem* problem);
+
 }  // namespace canyon::tdla

@@ -175,5 +175,28 @@ TEST(WindowInformation, EqualsJtJ) {
   EXPECT_NEAR(re->H(0, 0), (J.transpose() * J)(2, 2), 1e-12);
 }
 
+// The blocks in the order residuals first use them, not by address: the block at the higher
+// address comes first when its residual was added first, and a block no residual uses is not
+// listed.
+TEST(WindowInformation, ParameterBlocksInTheOrderResidualsUseThem) {
+  Eigen::Matrix<double, 2, 3> A;
+  A << 1, 2, 3, -1, 0.5, 2;
+  double mem[8] = {0.1, 0.2, 3.0, 0.3, 0.4, 5.0, 7.0, 0.0};
+  double* low = mem;       // x of the second residual
+  double* high = mem + 3;  // x of the first residual
+  double* n1 = mem + 2;
+  double* n2 = mem + 5;
+  double* unused = mem + 6;
+  ceres::Problem problem;
+  problem.AddParameterBlock(unused, 1);
+  problem.AddResidualBlock(new LinearCost(A), nullptr, high, n2);
+  problem.AddResidualBlock(new LinearCost(A), nullptr, low, n1);
+  problem.AddResidualBlock(new LinearCost(A), nullptr, low, n2);
+  EXPECT_EQ(ParameterBlocksInResidualOrder(&problem), (std::vector<double*>{high, n2, low, n1}));
+  std::vector<double*> by_ceres;
+  problem.GetParameterBlocks(&by_ceres);
+  EXPECT_EQ(by_ceres.size(), 5u);
+}
+
 }  // namespace
 }  // namespace canyon::tdla
