@@ -13,11 +13,11 @@
 #include <iterator>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "core/evaluation/csv_table.h"
 #include "core/evaluation/evaluate.h"
 #include "core/evaluation/satellites_csv.h"
 #include "core/rinex/rinex_obs.h"
@@ -288,19 +288,17 @@ TEST(TdlaPipeline, ColdFixNeedsThePairsOfItsEpoch) {
   const fs::path free_run = RunInto(req, "", "cfree");
   // tdla_epochs.csv: quality (1 = fixed) and num_ambiguities per frame.
   int fixed = 0, most = 0, fewest_fixed = 1000;
-  {
-    std::ifstream in(free_run / "tdla_epochs.csv");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      std::vector<std::string> f;
-      std::stringstream ss(line);
-      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-      ASSERT_GE(f.size(), 5u) << line;
-      const int quality = std::stoi(f[2]), pairs = std::stoi(f[4]);
-      most = std::max(most, pairs);
-      if (quality == 1) ++fixed, fewest_fixed = std::min(fewest_fixed, pairs);
-    }
+  auto table = CsvTable::Read(free_run / "tdla_epochs.csv");
+  ASSERT_TRUE(table.ok()) << table.error().ToString();
+  const int qcol = table->Column("quality"), ncol = table->Column("num_ambiguities");
+  ASSERT_GE(qcol, 0);
+  ASSERT_GE(ncol, 0);
+  for (size_t i = 0; i < table->rows().size(); ++i) {
+    auto quality = table->Integer(i, qcol);
+    auto pairs = table->Integer(i, ncol);
+    ASSERT_TRUE(quality.ok() && pairs.ok());
+    most = std::max(most, static_cast<int>(*pairs));
+    if (*quality == 1) ++fixed, fewest_fixed = std::min(fewest_fixed, static_cast<int>(*pairs));
   }
   ASSERT_GT(fixed, 10);
   auto fixed_epochs = [&](const fs::path& out) { return EvaluateRun(out, data).fixed_epochs; };
