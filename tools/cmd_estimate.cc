@@ -67,6 +67,7 @@ struct EstimateArgs {
   int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;                        // 3dla*
   int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;                       // 3dla*
   int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;         // 3dla*
+  double phase_ratio = tdla::TdlaWeightOptions{}.code_to_phase_ratio;  // 3dla*: --phase-ratio
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -195,7 +196,8 @@ int RunEstimate(EstimateArgs a) {
                             a.code_loss, a.partial_fix, a.nlos_cn0_margin,
                             a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
                             a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
-                            a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs});
+                            a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs,
+                            a.phase_ratio});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -339,6 +341,9 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla*: on = when all fixable pairs fail the ratio / ADOP tests, the pairs "
                   "with the largest variance leave until the rest passes")
       ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  app->add_option("--phase-ratio", a->phase_ratio,
+                  "3dla*: sigma_code / sigma_phase of the DD factors; the paper: 100")
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

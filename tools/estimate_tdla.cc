@@ -201,6 +201,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.vs.vs_weight = in.vs_weight;
   req.window.corrected_map = in.nlos_map != "drifted";
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
+  req.window.weights.code_to_phase_ratio = in.phase_ratio;
   req.window.map_offset = in.map_offset != "off";
   req.window.map_offset_drift_rate = in.map_offset == "drift" || in.map_offset == "drift-vehicle";
   req.window.drift_rate_vehicle_frame = in.map_offset == "drift-vehicle";
@@ -258,6 +259,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   }
   if (!std::isfinite(in.doppler_ratio) || in.doppler_ratio <= 0) {
     return ReportError(BadInput("--doppler-ratio must be > 0"));
+  }
+  if (!std::isfinite(in.phase_ratio) || in.phase_ratio <= 0) {
+    return ReportError(BadInput("--phase-ratio must be > 0"));
   }
   if (!std::isfinite(in.vs_weight) || in.vs_weight < 0) {
     return ReportError(BadInput("--vs-weight must be >= 0"));

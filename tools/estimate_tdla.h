@@ -61,6 +61,8 @@ struct TdlaEstimateInputs {
   int vs_map_keyframes = tdla::VsOptions{}.fixed_map_keyframes;  // --vs-map-keyframes
   int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;  // --hold-min-pairs
   int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;  // --cold-fix-min-pairs
+  // --phase-ratio: sigma_code / sigma_phase (the paper: 100)
+  double phase_ratio = tdla::TdlaWeightOptions{}.code_to_phase_ratio;
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

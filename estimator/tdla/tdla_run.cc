@@ -212,6 +212,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"lidar_slip_detection", wopt.lidar_slip_detection},
                   {"vs_weight", wopt.vs.vs_weight},
                   {"doppler_to_code_ratio", wopt.weights.doppler_to_code_ratio},
+                  {"code_to_phase_ratio", wopt.weights.code_to_phase_ratio},
                   {"map_offset", !wopt.map_offset ? "off" : wopt.map_offset_drift_rate ? "drift" : "on"},
                   {"drift_rate_frame", wopt.drift_rate_vehicle_frame ? "vehicle" : "enu"},
                   {"nlos_cn0_margin_db", wopt.nlos.cn0_margin_db},

@@ -12,8 +12,10 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -310,6 +312,46 @@ TEST(TdlaPipeline, ColdFixNeedsThePairsOfItsEpoch) {
   EXPECT_EQ(fixed_epochs(same), fixed_epochs(free_run));
   EXPECT_EQ(fixed_epochs(free_run), fixed);
   for (const fs::path& d : {data, free_run, none, same}) fs::remove_all(d);
+}
+
+// Bytes of a file ("" when it cannot be read).
+std::string FileBytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The same run twice in one process gives the same bytes, also when the heap is laid out
+// otherwise: before the second run blocks of mixed sizes are allocated and freed in a shuffled
+// order, so that its allocations come back in an order unrelated to their addresses. Any
+// result that follows pointer order (a std::map / std::set keyed by a parameter block, Ceres's
+// Problem::GetParameterBlocks) then differs; in a fresh heap pointer order is mostly allocation
+// order and hides it. Session 15 found the window's information matrix taking its columns by
+// pointer: LAMBDA ratios and, over minutes, positions changed with the standard output going to
+// a file or to /dev/null. 20 s: with those columns put back, this test fails (solution.pos and
+// tdla_epochs.csv differ); over 6 s the outputs happened to agree.
+TEST(TdlaPipeline, SameRunGivesTheSameBytesWhateverTheHeapLayout) {
+  const fs::path data = SimulateShort(TempDir("ddata"), 20);
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  const fs::path first = RunInto(req, "", "dfirst");
+  std::vector<std::unique_ptr<char[]>> blocks;
+  uint64_t state = 12345;
+  const auto next = [&state] {  // xorshift64: a fixed shuffle, no std::rand
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  for (int i = 0; i < 20000; ++i) blocks.emplace_back(new char[16 + next() % 2048]);
+  for (size_t i = blocks.size() - 1; i > 0; --i) std::swap(blocks[i], blocks[next() % (i + 1)]);
+  blocks.resize(blocks.size() / 2);  // the freed half, in shuffled order, is reused first
+  const fs::path second = RunInto(req, "", "dsecond");
+  for (const char* name : {"solution.pos", "satellites.csv", "tdla_epochs.csv"}) {
+    const std::string a = FileBytes(first / name), b = FileBytes(second / name);
+    EXPECT_GT(a.size(), 1000u) << name;
+    EXPECT_TRUE(a == b) << name << " differs between two runs of the same request";
+  }
+  EXPECT_GT(EvaluateRun(first, data).fixed_epochs, 10);  // a run that fixes: LAMBDA took part
+  for (const fs::path& d : {data, first, second}) fs::remove_all(d);
 }
 
 // An NLOS the map misses looks like a pseudorange with metres of excess delay on one satellite.
