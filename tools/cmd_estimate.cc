@@ -68,6 +68,8 @@ struct EstimateArgs {
   int hold_min_pairs = tdla::TdlaWindowOptions{}.hold_min_pairs;                       // 3dla*
   int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;         // 3dla*
   double phase_ratio = tdla::TdlaWeightOptions{}.code_to_phase_ratio;  // 3dla*: --phase-ratio
+  double ambiguity_ratio = tdla::TdlaWeightOptions{}.ambiguity_to_phase_ratio;  // --ambiguity-ratio
+  double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // 3dla-ne: --nlos-hold
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -197,7 +199,7 @@ int RunEstimate(EstimateArgs a) {
                             a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
                             a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
                             a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs,
-                            a.phase_ratio});
+                            a.phase_ratio, a.ambiguity_ratio, a.nlos_hold_s});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -344,6 +346,14 @@ void RegisterEstimateCommand(CommandRegistry& r) {
       ->capture_default_str();
   app->add_option("--phase-ratio", a->phase_ratio,
                   "3dla*: sigma_code / sigma_phase of the DD factors; the paper: 100")
+      ->capture_default_str();
+  app->add_option("--nlos-hold", a->nlos_hold_s,
+                  "3dla-ne: seconds a satellite the map blocked stays NLOS after its last blocked "
+                  "epoch (0 = each epoch on its own, the paper)")
+      ->capture_default_str();
+  app->add_option("--ambiguity-ratio", a->ambiguity_ratio,
+                  "3dla*: sigma_N / sigma_phase of the link between an ambiguity's epochs (eq. 15); "
+                  "the paper: 1")
       ->capture_default_str();
   app->add_option("--doppler-ratio", a->doppler_ratio,
                   "3dla*: sigma_Doppler (m/s) / sigma_code (m); the paper: 1")

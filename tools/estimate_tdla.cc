@@ -202,6 +202,8 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.corrected_map = in.nlos_map != "drifted";
   req.window.weights.doppler_to_code_ratio = in.doppler_ratio;
   req.window.weights.code_to_phase_ratio = in.phase_ratio;
+  req.window.weights.ambiguity_to_phase_ratio = in.ambiguity_ratio;
+  req.window.nlos.flag_hold_s = in.nlos_hold_s;
   req.window.map_offset = in.map_offset != "off";
   req.window.map_offset_drift_rate = in.map_offset == "drift" || in.map_offset == "drift-vehicle";
   req.window.drift_rate_vehicle_frame = in.map_offset == "drift-vehicle";
@@ -262,6 +264,9 @@ int RunTdlaEstimate(const TdlaEstimateInputs& in) {
   }
   if (!std::isfinite(in.phase_ratio) || in.phase_ratio <= 0) {
     return ReportError(BadInput("--phase-ratio must be > 0"));
+  }
+  if (!std::isfinite(in.ambiguity_ratio) || in.ambiguity_ratio <= 0) {
+    return ReportError(BadInput("--ambiguity-ratio must be > 0"));
   }
   if (!std::isfinite(in.vs_weight) || in.vs_weight < 0) {
     return ReportError(BadInput("--vs-weight must be >= 0"));

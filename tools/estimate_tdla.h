@@ -63,6 +63,9 @@ struct TdlaEstimateInputs {
   int cold_fix_min_pairs = tdla::TdlaWindowOptions{}.cold_fix_min_ambiguities;  // --cold-fix-min-pairs
   // --phase-ratio: sigma_code / sigma_phase (the paper: 100)
   double phase_ratio = tdla::TdlaWeightOptions{}.code_to_phase_ratio;
+  // --ambiguity-ratio: sigma_N / sigma_phase of the constant-ambiguity link (the paper: 1)
+  double ambiguity_ratio = tdla::TdlaWeightOptions{}.ambiguity_to_phase_ratio;
+  double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // --nlos-hold (3dla-ne)
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -41,6 +41,16 @@ void TdlaWindow::Impl::ReanchorOnCode(const std::vector<DdCodeMeasurement>& ms,
   ++st->code_reanchors;
 }
 
+bool TdlaWindow::Impl::HoldNlosFlag(SatId sat, bool blocked, GpsTime t) {
+  if (!(o.nlos.flag_hold_s > 0)) return blocked;
+  if (blocked) {
+    nlos_last_blocked[sat.Index()] = t;
+    return true;
+  }
+  auto last = nlos_last_blocked.find(sat.Index());
+  return last != nlos_last_blocked.end() && t - last->second <= o.nlos.flag_hold_s + 1e-6;
+}
+
 void TdlaWindow::Impl::KeepHeldCarriersOnly(Epoch* ep) const {
   // The carrier pairs linked to the previous kept epoch's block of a held chain (a link
   // residual right after the carrier's, see Prepare).
@@ -175,6 +185,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     for (int i = 0; i < n; ++i) {
       const double el = e.obs[i].elevation_rad;
       nlos[i] = el > 0 && cn0_provisional.Below(el, Cn0Of(*in.rover, e.obs[i]), o.nlos.cn0_only_margin_db);
+      if (el > 0) nlos[i] = HoldNlosFlag(e.obs[i].sat, nlos[i], in.rover->time);
       if (nlos[i] && done.insert(e.obs[i].sat).second) {
         ep->sats[rec[e.obs[i].sat]].nlos_flag = true;
         ++ep->nlos;
@@ -208,6 +219,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
           // line-of-sight level still marks a reflected signal.
           b = cn0_template.Below(el, cn0, o.nlos.cn0_only_margin_db);
         }
+        b = HoldNlosFlag(e.obs[i].sat, b, in.rover->time);
         it = blocked.emplace(e.obs[i].sat, b).first;
         if (b) {
           ep->sats[rec[e.obs[i].sat]].nlos_flag = true;

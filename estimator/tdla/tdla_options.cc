@@ -82,6 +82,9 @@ bool NlosMapOptions::IsValid(std::string* why) const {
   if (!(cn0_only_margin_db >= 0 && cn0_only_margin_db < 60)) {
     return Fail(why, "nlos.cn0_only_margin_db must be in [0, 60)");
   }
+  if (!(flag_hold_s >= 0 && flag_hold_s <= 60)) {
+    return Fail(why, "nlos.flag_hold_s must be in [0, 60]");
+  }
   if (!(cn0_template_percentile >= 0 && cn0_template_percentile <= 100)) {
     return Fail(why, "nlos.cn0_template_percentile must be in [0, 100]");
   }

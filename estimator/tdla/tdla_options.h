@@ -97,6 +97,11 @@ struct NlosMapOptions {
   // --code-cn0-margin): a reflection strong enough to fade the signal moves the code by metres
   // and the carrier by centimetres. 4 dB was measured in session 13 and not kept (docs/tdla.md).
   double code_deweight_margin_db = 0.0;
+  // Our addition: a satellite the map blocked stays NLOS for this long after its last blocked
+  // epoch (0 = off, the paper: each epoch on its own). At a facade's edge the verdict flickers
+  // with the antenna's few decimetres of error, and a reflected master coming back for a few
+  // epochs moved urban_canyon_2 seed 1 13 m across the street (t = 378.1 s, session 16).
+  double flag_hold_s = 0.0;
   double code_deweight_factor = 10.0;
   double cn0_template_percentile = 75.0;
   int cn0_template_min_samples = 20;

@@ -174,6 +174,7 @@ struct TdlaWindow::Impl {
   ceres::HuberLoss phase_huber{3.0};
   std::map<int, GpsTime> suspect_until;  // satellite index -> carrier unused until then
   std::map<int, GpsTime> code_suspect_until;  // satellite index -> code (and carrier) unused until then
+  std::map<int, GpsTime> nlos_last_blocked;  // satellite index -> its last epoch judged NLOS
   std::map<int64_t, std::unique_ptr<FrameRec>> frames;
   std::unique_ptr<FrameRec> cur;
   struct Last {
@@ -266,6 +267,9 @@ struct TdlaWindow::Impl {
   // An epoch with too few code pairs: its carriers on held chains stay (at least
   // o.hold_min_pairs of them: Epoch::held_only), everything else leaves.
   void KeepHeldCarriersOnly(Epoch* ep) const;
+  // The map's (or the C/N0's) verdict on a satellite with the hold of nlos.flag_hold_s: true
+  // when blocked now or within the hold of its last blocked epoch.
+  bool HoldNlosFlag(SatId sat, bool blocked, GpsTime t);
   // A third or more of the DD codes beyond the innovation gate, at 3 epochs in a row, and a
   // consistent shift: the frame's map offset moves to what the codes say (code_reanchor.h),
   // its random walk from the previous frame is loosened to the jump and the ambiguity chains

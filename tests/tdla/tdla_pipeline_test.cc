@@ -354,6 +354,46 @@ TEST(TdlaPipeline, SameRunGivesTheSameBytesWhateverTheHeapLayout) {
   for (const fs::path& d : {data, first, second}) fs::remove_all(d);
 }
 
+// Runs of NLOS flags (satellites.csv, per satellite) that a clear epoch ends sooner than hold_s
+// after their first flag. With the hold every verdict of "blocked" keeps the flag for hold_s, so a
+// run lasts longer than that.
+int ShortFlagRuns(const fs::path& run, double hold_s) {
+  auto rows = ReadSatellitesCsv(run / "satellites.csv");
+  EXPECT_TRUE(rows.ok()) << rows.error().ToString();
+  std::map<SatId, GpsTime> run_start;
+  int n = 0;
+  for (const SatelliteRow& r : rows.ok() ? *rows : std::vector<SatelliteRow>{}) {
+    auto it = run_start.find(r.sat);
+    if (r.nlos_flag) {
+      if (it == run_start.end()) run_start.emplace(r.sat, r.time);
+    } else if (it != run_start.end()) {
+      if (r.time - it->second < hold_s - 0.05) ++n;  // half an epoch of 10 Hz GNSS
+      run_start.erase(it);
+    }
+  }
+  return n;
+}
+
+// --nlos-hold: a satellite the map blocked stays NLOS for the hold after its last blocked
+// epoch. Without the hold the verdict flickers: the same run has flags that last less.
+TEST(TdlaPipeline, NlosFlagHoldKeepsABlockedSatelliteOut) {
+  const fs::path data = SimulateShort(TempDir("ndata"), 6);
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  constexpr double kHoldS = 0.5;
+  const fs::path off = RunInto(req, "", "noff");
+  req.window.nlos.flag_hold_s = kHoldS;
+  const fs::path on = RunInto(req, "", "non");
+  EXPECT_GT(ShortFlagRuns(off, kHoldS), 0);
+  EXPECT_EQ(ShortFlagRuns(on, kHoldS), 0);
+  // The hold takes out satellites, not the solution: the run still fixes.
+  EXPECT_GT(EvaluateRun(on, data).fixed_epochs, 0);
+  req.window.nlos.flag_hold_s = -1.0;
+  EXPECT_FALSE(RunTdlaOnDataset(req).ok());  // options are validated up front
+  for (const fs::path& d : {data, off, on}) fs::remove_all(d);
+}
+
 // An NLOS the map misses looks like a pseudorange with metres of excess delay on one satellite.
 // Written into the rover RINEX (+20 m from the 21st epoch on), its DD code residual stands out
 // after the solve: the satellite leaves code and carrier (satellites.csv used = 0) and the
