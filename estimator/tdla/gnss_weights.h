@@ -4,8 +4,9 @@
 //                    paper's ref. [41]); the SD variance is rover + base, the DD factor's
 //                    variance var_SD(s) + var_SD(w) (each DD factor is weighted on its own, as
 //                    the paper's eq. 2; the correlation through the master is not modelled).
-//   sigma_phase    = sigma_code / 100           (m)
-//   sigma_Doppler  = sigma_code                 (m/s on the range rate; undifferenced, rover)
+//   sigma_phase    = sigma_code / ratio         (m; ratio 500, the paper 100: tdla_options.h)
+//   sigma_Doppler  = 0.1 sigma_code             (m/s on the range rate; undifferenced, rover;
+//                                                the paper sigma_code)
 //   sigma_N        = sigma_phase / wavelength   (cycles: sigma_N = sigma_phase in metres)
 #pragma once
 

@@ -2,7 +2,7 @@
 // paper's defaults where it gives them.
 //
 // Weights (the paper's eq. 2 text): sigma_code from C/N0 and elevation (its ref. [41], our
-// estimator/spp/code_weighting.h), sigma_phase = sigma_code / code_to_phase_ratio (100),
+// estimator/spp/code_weighting.h), sigma_phase = sigma_code / code_to_phase_ratio (500; the paper 100),
 // sigma_Doppler = sigma_code * doppler_to_code_ratio (0.1; the paper 1; m/s on the range rate),
 // sigma_N = sigma_phase (converted to cycles by the wavelength).
 #pragma once
@@ -18,7 +18,14 @@ namespace canyon::tdla {
 struct TdlaWeightOptions {
   CodeWeightingParams code;            // sigma_code^2 = sigma0^2 q(C/N0, el), per receiver
   bool single_difference_doubles = true;  // SD variance = 2 x receiver variance (rover + base)
-  double code_to_phase_ratio = 100.0;  // sigma_code / sigma_phase (the paper: 100)
+  // sigma_code / sigma_phase. The paper: 100; ours 500 (session 16): the simulated receiver's
+  // line-of-sight code and carrier errors (DLL / PLL thermal noise and the traced multipath)
+  // have an rms ratio of 650-800, so the paper's ratio puts sigma_phase at 1-3 cm against
+  // 4-6 mm of real carrier error, and through sigma_N the ambiguities random-walk by 0.05-0.1
+  // cycles per epoch: urban_canyon_2 fixed 4.5-7.2 % with 100 and 12.7-23.6 % with 500, none
+  // wrong; 1000, beyond the receiver's own ratio, fixed 20 % of its epochs wrongly
+  // (docs/tdla.md, Weights; --phase-ratio).
+  double code_to_phase_ratio = 500.0;
   // sigma_Doppler (m/s) / sigma_code (m). The paper: 1; ours 0.1 (session 11): with the
   // paper's 1 a wrong window velocity at the entry of a street the LiDAR cannot see along
   // ran urban_canyon_2 seed 2 to 91 m mean error, 2.9 m with 0.1 (docs/tdla.md, Weights).

@@ -1,5 +1,6 @@
-// Weights as the paper (sigma_phase = sigma_code / 100, sigma_Doppler = sigma_code,
-// sigma_N = sigma_phase), option validation, the VS balancing weight and the random selection.
+// Weights (sigma_phase = sigma_code / 500, the paper 100; sigma_Doppler = 0.1 sigma_code, the
+// paper sigma_code; sigma_N = sigma_phase), option validation, the VS balancing weight and the
+// random selection.
 #include <cmath>
 #include <set>
 
@@ -23,8 +24,11 @@ TEST(TdlaWeights, PaperRatios) {
   const double lambda = 0.19;
   const DdSigmas s = DdFactorSigmas(o, var_s, var_w, lambda);
   EXPECT_NEAR(s.code_m, std::sqrt(var_s + var_w), 1e-12);
-  EXPECT_NEAR(s.phase_m, s.code_m / 100.0, 1e-12);
+  EXPECT_NEAR(s.phase_m, s.code_m / 500.0, 1e-12);  // docs/tdla.md, Weights (the paper: 100)
   EXPECT_NEAR(s.ambiguity_cycles, s.phase_m / lambda, 1e-12);
+  o.code_to_phase_ratio = 100.0;  // the paper's
+  EXPECT_NEAR(DdFactorSigmas(o, var_s, var_w, lambda).phase_m, s.code_m / 100.0, 1e-12);
+  o.code_to_phase_ratio = 500.0;
   // sigma_Doppler: 0.1 sigma_code by default (docs/tdla.md, "Doppler weight"), the paper's
   // sigma_code with the ratio 1.
   const double sigma_code = std::sqrt(CodeVarianceM2(o.code, rover.elevation_rad, 35.0));
