@@ -20,8 +20,8 @@ struct TdlaWeightOptions {
   bool single_difference_doubles = true;  // SD variance = 2 x receiver variance (rover + base)
   // sigma_code / sigma_phase. The paper: 100; ours 500 (session 16): the simulated receiver's
   // line-of-sight code and carrier errors (DLL / PLL thermal noise and the traced multipath)
-  // have an rms ratio of 650-800, so the paper's ratio puts sigma_phase at 1-3 cm against
-  // 4-6 mm of real carrier error, and through sigma_N the ambiguities random-walk by 0.05-0.1
+  // have an rms ratio of 650-800, so the paper's ratio puts the DD sigma_phase at 2.6-6.4 cm,
+  // 6-8 times the carrier's error, and through sigma_N the ambiguities random-walk by 0.14-0.34
   // cycles per epoch: urban_canyon_2 fixed 4.5-7.2 % with 100 and 12.7-23.6 % with 500, none
   // wrong; 1000, beyond the receiver's own ratio, fixed 20 % of its epochs wrongly
   // (docs/tdla.md, Weights; --phase-ratio).
