@@ -104,12 +104,14 @@ struct NlosMapOptions {
   // --code-cn0-margin): a reflection strong enough to fade the signal moves the code by metres
   // and the carrier by centimetres. 4 dB was measured in session 13 and not kept (docs/tdla.md).
   double code_deweight_margin_db = 0.0;
-  // Our addition: a satellite the map blocked stays NLOS for this long after its last blocked
-  // epoch (0 = off, the paper: each epoch on its own). At a facade's edge the verdict flickers
-  // with the antenna's few decimetres of error, and a reflected master coming back for a few
-  // epochs moved urban_canyon_2 seed 1 13 m across the street (t = 378.1 s, session 16).
-  double flag_hold_s = 0.0;
   double code_deweight_factor = 10.0;
+  // Our addition: a satellite judged NLOS (by the map or the C/N0) stays NLOS for this long
+  // after its last such epoch (0 = off, the default; the paper judges each epoch on its own).
+  // At a facade's edge the verdict flickers with the antenna's error: a reflected master let
+  // through for one epoch moved urban_canyon_2 seed 1 13 m across the street (t = 378.1 s).
+  // 0.3 s took 40 % of the used NLOS signals out there but made 8.49 % of seed 2's fixes wrong
+  // (docs/tdla.md, session 16): not the default.
+  double flag_hold_s = 0.0;
   double cn0_template_percentile = 75.0;
   int cn0_template_min_samples = 20;
   bool cn0_template_non_decreasing = true;  // a bin's template >= every lower bin's
