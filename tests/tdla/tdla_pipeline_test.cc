@@ -59,6 +59,14 @@ Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
   return ev.ok() ? ev->metrics : Metrics{};
 }
 
+// A 3dla-ne request on the dataset folder `data` (its own RINEX, no output folder yet).
+TdlaRunRequest NeRequest(const fs::path& data) {
+  TdlaRunRequest req;
+  req.method = "3dla-ne";
+  req.dataset = data.string();
+  return req;
+}
+
 // req run on `rover` (empty: the dataset's own) into a fresh TempDir(name), which it returns.
 fs::path RunInto(TdlaRunRequest& req, const std::string& rover, const std::string& name) {
   const fs::path out = TempDir(name);
@@ -79,8 +87,7 @@ struct CleanRun {
 CleanRun SimulateAndRunClean(const std::string& prefix) {
   CleanRun r;
   r.data = SimulateShort(TempDir(prefix + "data"));
-  r.req.method = "3dla-ne";
-  r.req.dataset = r.data.string();
+  r.req = NeRequest(r.data);
   r.clean = TempDir(prefix + "clean");
   r.req.out = r.clean.string();
   r.ok = RunTdlaOnDataset(r.req).ok();
@@ -135,9 +142,7 @@ double WithCodeBias(const fs::path& data, const std::set<SatId>& victims, double
 TEST(TdlaPipeline, ThreeDlaNeTracksTruthWithoutWrongFixes) {
   const fs::path data = SimulateShort(TempDir("data"));
   const fs::path out = TempDir("out");
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   req.out = out.string();
   auto run = RunTdlaOnDataset(req);
   ASSERT_TRUE(run.ok()) << run.error().ToString();
@@ -179,9 +184,7 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
   const fs::path faulty = data / "gnss" / "rover_faults.obs";
   ASSERT_TRUE(WriteRinexObs304(*rover, faulty.string()).ok());
   const fs::path out = TempDir("fout");
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   req.rover = faulty.string();
   req.out = out.string();
   auto run = RunTdlaOnDataset(req);
@@ -212,9 +215,7 @@ TEST(TdlaPipeline, GnssOutageAndFewSatellitesKeepRunning) {
 // truth and with the true integers (3 is the default); with 0 they are left to the LIO.
 TEST(TdlaPipeline, HeldChainsKeepTheFixThroughFewSatellites) {
   const fs::path data = SimulateShort(TempDir("hdata"), 8);
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   const fs::path clean = RunInto(req, "", "hclean");
   // The pairs fixed at t0 + 4.9 s, per system its master and its fixed satellites, highest
   // first; 3 pairs from the system with the most, then the other.
@@ -283,9 +284,7 @@ TEST(TdlaPipeline, HeldChainsKeepTheFixThroughFewSatellites) {
 // the smallest count of an epoch with a fix the run is the same as with no limit.
 TEST(TdlaPipeline, ColdFixNeedsThePairsOfItsEpoch) {
   const fs::path data = SimulateShort(TempDir("cdata"), 6);
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   req.window.cold_fix_min_ambiguities = 0;
   const fs::path free_run = RunInto(req, "", "cfree");
   // tdla_epochs.csv: quality (1 = fixed) and num_ambiguities per frame.
@@ -331,9 +330,7 @@ std::string FileBytes(const fs::path& f) {
 // tdla_epochs.csv differ); over 6 s the outputs happened to agree.
 TEST(TdlaPipeline, SameRunGivesTheSameBytesWhateverTheHeapLayout) {
   const fs::path data = SimulateShort(TempDir("ddata"), 20);
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   const fs::path first = RunInto(req, "", "dfirst");
   std::vector<std::unique_ptr<char[]>> blocks;
   uint64_t state = 12345;
@@ -374,13 +371,10 @@ int ShortFlagRuns(const fs::path& run, double hold_s) {
   return n;
 }
 
-// --nlos-hold: a satellite the map blocked stays NLOS for the hold after its last blocked
-// epoch. Without the hold the verdict flickers: the same run has flags that last less.
+// --nlos-hold: a satellite judged NLOS stays NLOS for the hold after its last such epoch. Without the hold the verdict flickers: the same run has flags that last less.
 TEST(TdlaPipeline, NlosFlagHoldKeepsABlockedSatelliteOut) {
   const fs::path data = SimulateShort(TempDir("ndata"), 6);
-  TdlaRunRequest req;
-  req.method = "3dla-ne";
-  req.dataset = data.string();
+  TdlaRunRequest req = NeRequest(data);
   constexpr double kHoldS = 0.5;
   const fs::path off = RunInto(req, "", "noff");
   req.window.nlos.flag_hold_s = kHoldS;
