@@ -348,8 +348,8 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla*: sigma_code / sigma_phase of the DD factors; the paper: 100")
       ->capture_default_str();
   app->add_option("--nlos-hold", a->nlos_hold_s,
-                  "3dla-ne: seconds a satellite the map blocked stays NLOS after its last blocked "
-                  "epoch (0 = each epoch on its own, the paper)")
+                  "3dla-ne: seconds a satellite judged NLOS (by the map or its C/N0) stays NLOS "
+                  "after its last such epoch (0 = each epoch on its own, the paper)")
       ->capture_default_str();
   app->add_option("--ambiguity-ratio", a->ambiguity_ratio,
                   "3dla*: sigma_N / sigma_phase of the link between an ambiguity's epochs (eq. 15); "
