@@ -70,6 +70,8 @@ struct EstimateArgs {
   double phase_ratio = tdla::TdlaWeightOptions{}.code_to_phase_ratio;  // 3dla*: --phase-ratio
   double ambiguity_ratio = tdla::TdlaWeightOptions{}.ambiguity_to_phase_ratio;  // --ambiguity-ratio
   double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // 3dla-ne: --nlos-hold
+  double link_jump_gate_m = tdla::TdlaWindowOptions{}.link_jump_gate_m;  // 3dla*: --link-jump-gate
+  std::string link_jump = "suspend";  // 3dla*: --link-jump
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -199,7 +201,7 @@ int RunEstimate(EstimateArgs a) {
                             a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
                             a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
                             a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs,
-                            a.phase_ratio, a.ambiguity_ratio, a.nlos_hold_s});
+                            a.phase_ratio, a.ambiguity_ratio, a.nlos_hold_s, a.link_jump_gate_m, a.link_jump});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -350,6 +352,16 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--nlos-hold", a->nlos_hold_s,
                   "3dla-ne: seconds a satellite judged NLOS (by the map or its C/N0) stays NLOS "
                   "after its last such epoch (0 = each epoch on its own, the paper)")
+      ->capture_default_str();
+  app->add_option("--link-jump-gate", a->link_jump_gate_m,
+                  "3dla*: an ambiguity carried on to a new epoch has jumped (see --link-jump) when it "
+                  "parts from the predicted state by more than this (m) plus 1 m per second of gap "
+                  "along the line of sight (0 = off: the LLI and the triple difference alone)")
+      ->capture_default_str();
+  app->add_option("--link-jump", a->link_jump,
+                  "3dla*: what a jump beyond --link-jump-gate does: suspend = the satellite's "
+                  "carrier leaves for 1 s (a reflection's onset), restart = a new chain")
+      ->check(CLI::IsMember({"suspend", "restart"}))
       ->capture_default_str();
   app->add_option("--ambiguity-ratio", a->ambiguity_ratio,
                   "3dla*: sigma_N / sigma_phase of the link between an ambiguity's epochs (eq. 15); "

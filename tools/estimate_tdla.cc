@@ -204,6 +204,8 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.weights.code_to_phase_ratio = in.phase_ratio;
   req.window.weights.ambiguity_to_phase_ratio = in.ambiguity_ratio;
   req.window.nlos.flag_hold_s = in.nlos_hold_s;
+  req.window.link_jump_gate_m = in.link_jump_gate_m;
+  req.window.link_jump_suspends = in.link_jump != "restart";
   req.window.map_offset = in.map_offset != "off";
   req.window.map_offset_drift_rate = in.map_offset == "drift" || in.map_offset == "drift-vehicle";
   req.window.drift_rate_vehicle_frame = in.map_offset == "drift-vehicle";

@@ -66,6 +66,8 @@ struct TdlaEstimateInputs {
   // --ambiguity-ratio: sigma_N / sigma_phase of the constant-ambiguity link (the paper: 1)
   double ambiguity_ratio = tdla::TdlaWeightOptions{}.ambiguity_to_phase_ratio;
   double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // --nlos-hold (3dla-ne)
+  double link_jump_gate_m = tdla::TdlaWindowOptions{}.link_jump_gate_m;  // --link-jump-gate
+  std::string link_jump = "suspend";  // --link-jump: suspend | restart
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

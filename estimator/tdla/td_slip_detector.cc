@@ -7,6 +7,11 @@
 
 namespace canyon::tdla {
 
+bool CarriedAmbiguityJumps(double predicted_minus_carried_cycles, double wavelength_m,
+                           double gap_s, double gate_m, double gate_mps) {
+  return std::abs(predicted_minus_carried_cycles) * wavelength_m > gate_m + gate_mps * gap_s;
+}
+
 TdSlipResult TdSlipDetector::Detect(GpsTime t, const std::vector<TdSignal>& signals) {
   const size_t n = signals.size();
   TdSlipResult res;

@@ -60,6 +60,13 @@ struct TdSlipResult {
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();  // dx of the fit (0 without)
 };
 
+// A DD ambiguity carried on from an earlier epoch (a link of eq. 15 or a master-change
+// bridge) against the one the predicted state implies now (predicted - carried, cycles): true
+// when they part by more than gate_m + gate_mps * gap_s along the line of sight, more than the
+// prediction can drift over the gap. Unlike the triple difference it needs no other signal.
+bool CarriedAmbiguityJumps(double predicted_minus_carried_cycles, double wavelength_m,
+                           double gap_s, double gate_m, double gate_mps);
+
 class TdSlipDetector {
  public:
   explicit TdSlipDetector(const TdSlipOptions& options) : options_(options) {}

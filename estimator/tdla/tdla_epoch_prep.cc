@@ -348,8 +348,11 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   const std::vector<DdPair> carrier_pairs =
       FormDdPairs(e.obs, usable_phase, rtk.qzss_with_gps, sticky_master, o.master_hysteresis_deg * kDegToRad);
   carrier_masters.clear();
+  std::map<int, int> pairs_of_master, jumps_of_master;  // observation index -> count
+  std::vector<DdPair> jumped;
   for (const DdPair& p : carrier_pairs) {
     carrier_masters.insert({e.obs[p.master].sat.Index(), e.obs[p.master].frequency});
+    ++pairs_of_master[p.master];
   }
   for (const DdPair& p : carrier_pairs) {
     const SdObservation& s = e.obs[p.sat];
@@ -380,17 +383,40 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     m.sigma_m = sig.phase_m;
     auto last = last_amb.find(a->key);
     const bool no_slip = !slip[p.sat] && !slip[p.master];
-    const bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s && no_slip;
+    bool link = last != last_amb.end() && ep->t - last->second.t <= o.max_link_gap_s && no_slip;
     // A new master: the pair continues the chains of (s, m) and (w, m) of the old master m.
-    const MasterChange change = link || !no_slip || !o.bridge_master_changes
-                                    ? MasterChange{}
-                                    : FindMasterChange(a->key, ep->t);
+    MasterChange change = link || !no_slip || !o.bridge_master_changes
+                              ? MasterChange{}
+                              : FindMasterChange(a->key, ep->t);
+    const double predicted = DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
+    if ((link || change.via_w != nullptr) && o.link_jump_gate_m > 0) {
+      // The chain carried on against the predicted state: a jump beyond what the LIO's
+      // prediction can be off over the gap is a slip or a reflection's onset that neither
+      // the LLI nor the triple difference saw (too few signals to judge; docs/tdla.md
+      // "Cycle slips").
+      const double carried = link ? last->second.amb->value
+                                  : (change.via_s ? change.via_s->value : 0.0) - change.via_w->value;
+      const double gap_s = link ? ep->t - last->second.t : o.max_link_gap_s;
+      if (CarriedAmbiguityJumps(predicted - carried, m.wavelength_m, gap_s, o.link_jump_gate_m,
+                                 o.link_jump_gate_mps)) {
+        link = false;
+        change = MasterChange{};
+        ++st->link_jumps;
+        if (o.link_jump_suspends) {
+          // A jump by metres is as likely a reflection's onset as a slip: the carrier leaves
+          // like a post-fit outlier's (below), not only its chain.
+          jumped.push_back(p);
+          ++jumps_of_master[p.master];
+          continue;
+        }
+      }
+    }
     if (link) {
       a->value = last->second.amb->value;
     } else if (change.via_w != nullptr) {
       a->value = (change.via_s ? change.via_s->value : 0.0) - change.via_w->value;
     } else {
-      a->value = DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
+      a->value = predicted;
     }
     Residual r;
     if (ep->offset != nullptr) {
@@ -433,6 +459,14 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     mark_used(p.sat);
     mark_used(p.master);
     ep->ambs.push_back(std::move(a));
+  }
+  // The jumped carriers' satellite loses its carrier for carrier_suspect_s: the master when
+  // half or more of its pairs (two at least) jumped, each pair's other satellite otherwise.
+  for (const DdPair& p : jumped) {
+    const int j = jumps_of_master[p.master];
+    const bool master_bad = j >= 2 && 2 * j >= pairs_of_master[p.master];
+    const SatId bad = e.obs[master_bad ? p.master : p.sat].sat;
+    suspect_until[bad.Index()] = ep->t.PlusSeconds(o.carrier_suspect_s);
   }
   // Doppler with one clock drift block.
   if (o.use_doppler) {

@@ -16,6 +16,8 @@ bool TdlaWindowOptions::IsValid(std::string* why) const {
   if (!(elevation_mask_deg >= 0 && elevation_mask_deg < 90)) return fail("elevation_mask_deg in [0, 90)");
   if (!(max_code_innovation_m > 0)) return fail("max_code_innovation_m must be > 0");
   if (!(max_link_gap_s > 0)) return fail("max_link_gap_s must be > 0");
+  if (!(link_jump_gate_m >= 0)) return fail("link_jump_gate_m must be >= 0 (0 = off)");
+  if (!(link_jump_gate_mps >= 0)) return fail("link_jump_gate_mps must be >= 0");
   if (min_fix_ambiguities < 1) return fail("min_fix_ambiguities must be >= 1");
   if (!(ratio_threshold >= 1)) return fail("ratio_threshold must be >= 1");
   if (!(max_fixed_phase_residual_cycles > 0)) return fail("max_fixed_phase_residual_cycles must be > 0");

@@ -59,6 +59,17 @@ struct TdlaWindowOptions {
   // the map offset is re-anchored on the codes (code_reanchor.h).
   bool code_reanchor = true;
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
+  // A link (or a master-change bridge) whose carried ambiguity is further than
+  // link_jump_gate_m + link_jump_gate_mps * gap (metres along the DD line of sight) from the
+  // one the predicted state implies has jumped (0 = off). The triple difference needs several
+  // signals to judge; this needs none: urban_canyon_2 seed 1's reflected master came back
+  // 9.4 m long after a 2 s gap, its one pair linked and pulled the window 13 m east
+  // (docs/tdla.md "Cycle slips"). A jumped pair leaves the epoch and its satellite's carrier
+  // (the master's when half its pairs jumped) leaves for carrier_suspect_s, as after a post-fit
+  // carrier outlier; with link_jump_suspends false the pair starts a new chain instead.
+  double link_jump_gate_m = 0.5;
+  double link_jump_gate_mps = 1.0;
+  bool link_jump_suspends = true;
   int min_fix_ambiguities = 4;          // LAMBDA needs at least this many DD ambiguities
   // Partial fixing: when the whole fixable set fails the tests below, the pairs with the
   // largest variance leave one by one (window_ambiguity.h PartialFixSubset).
@@ -170,7 +181,7 @@ struct TdlaStats {
       lli_slips = 0, vs_factors = 0, code_gated = 0, graph_optimisations = 0, phase_outliers = 0,
       code_outliers = 0, vs_candidates = 0, cold_fixes_waiting = 0, code_reanchors = 0,
       partial_fixes = 0, master_changes = 0, codes_deweighted = 0, held_fixes = 0,
-      held_only_epochs = 0;
+      held_only_epochs = 0, link_jumps = 0;
   double gnss_prep_s = 0, nlos_s = 0, ambiguity_s = 0, pose_graph_s = 0, vs_s = 0;
 };
 

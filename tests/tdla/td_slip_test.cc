@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "estimator/tdla/td_slip_detector.h"
+#include "estimator/tdla/tdla_window.h"
 #include "tests/tdla/tdla_test_util.h"
 
 namespace canyon::tdla {
@@ -137,6 +138,22 @@ TEST(TdSlipDetector, LliPassesThroughAndFewSatellitesAreUndetermined) {
   det.Detect(t0.PlusSeconds(0.2), four);
   const TdSlipResult g = det.Detect(t0.PlusSeconds(5.0), four);
   EXPECT_TRUE(g.undetermined[0]);
+}
+
+// Where the triple difference above is undetermined (two signals), the link gate still judges
+// the one pair: metres along the line of sight against 0.5 m + 1 m/s * gap.
+TEST(CarriedAmbiguityJumps, GateGrowsWithTheGap) {
+  const double gate_m = TdlaWindowOptions{}.link_jump_gate_m;
+  const double gate_mps = TdlaWindowOptions{}.link_jump_gate_mps;
+  ASSERT_DOUBLE_EQ(gate_m, 0.5);
+  ASSERT_DOUBLE_EQ(gate_mps, 1.0);
+  // urban_canyon_2 seed 1, t = 378.1 s: 49.7 cycles at L1 after 2.0 s (9.46 m against 2.5 m).
+  EXPECT_TRUE(CarriedAmbiguityJumps(-49.7, kLambda, 2.0, gate_m, gate_mps));
+  // 3 cycles (0.57 m) at the next epoch: beyond 0.6 m? No. 4 cycles (0.76 m): yes.
+  EXPECT_FALSE(CarriedAmbiguityJumps(3.0, kLambda, 0.1, gate_m, gate_mps));
+  EXPECT_TRUE(CarriedAmbiguityJumps(-4.0, kLambda, 0.1, gate_m, gate_mps));
+  // The same 4 cycles after 1 s: within what the prediction may drift (1.5 m).
+  EXPECT_FALSE(CarriedAmbiguityJumps(4.0, kLambda, 1.0, gate_m, gate_mps));
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "core/evaluation/evaluate.h"
 #include "core/evaluation/satellites_csv.h"
 #include "core/rinex/rinex_obs.h"
+#include "core/signals.h"
 #include "core/solution/pos_file.h"
 #include "estimator/tdla/tdla_run.h"
 #include "tests/util/run_command.h"
@@ -57,6 +58,15 @@ Metrics EvaluateRun(const fs::path& out, const fs::path& dataset) {
   auto ev = Evaluate(req);
   EXPECT_TRUE(ev.ok()) << (ev.ok() ? "" : ev.error().ToString());
   return ev.ok() ? ev->metrics : Metrics{};
+}
+
+// The integer run.json gives for `key` (a "gnss" counter), -1 when absent.
+int RunJsonCount(const fs::path& out, const std::string& key) {
+  std::ifstream js(out / "run.json");
+  const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  const std::string quoted = "\"" + key + "\":";
+  const size_t at = text.find(quoted);
+  return at == std::string::npos ? -1 : std::stoi(text.substr(at + quoted.size()));
 }
 
 // A 3dla-ne request on the dataset folder `data` (its own RINEX, no output folder yet).
@@ -489,10 +499,7 @@ TEST(TdlaPipeline, FadedCodesLoseTheirWeight) {
     const fs::path out = RunInto(req, rover, "w" + std::to_string(static_cast<int>(10 * margin_db)));
     Out o;
     o.err3d_m = EvaluateRun(out, data).err3d.mean;
-    std::ifstream js(out / "run.json");
-    const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
-    const size_t at = text.find("\"codes_deweighted\":");
-    if (at != std::string::npos) o.deweighted = std::stoi(text.substr(at + 19));
+    o.deweighted = RunJsonCount(out, "codes_deweighted");
     auto rows = ReadSatellitesCsv(out / "satellites.csv");
     for (const SatelliteRow& r : rows.ok() ? *rows : std::vector<SatelliteRow>{}) {
       o.victim_used += r.sat == a && r.used && r.time.tow_s() > tow0 + 0.05;
@@ -572,6 +579,66 @@ TEST(TdlaPipeline, LostMastersKeepTheChainsThroughTheOldMastersChains) {
   fs::remove_all(run.clean);
 }
 
+// A reflection's onset while the satellite was away, without LLI: a high satellite (not a
+// master) drops out for 0.5 s (epochs 21-25) and comes back with code and carrier 9.4 m long
+// and its C/N0 7 dB down (below the fix gate's 5 dB, above the C/N0-only NLOS margin of 10 dB),
+// as urban_canyon_2 seed 1's master did. 3dla-cl (LLI only), so that the triple difference
+// cannot judge it: the link gate takes the carrier out before the solve (the carried ambiguity
+// is 49 cycles off the prediction; link_jump_suspends); with the gate off the linked carrier
+// enters the solve, pulls the window and is found only afterwards as a post-fit outlier.
+TEST(TdlaPipeline, CarrierJumpAfterAGapLeavesBeforeTheSolve) {
+  CleanRun run = SimulateAndRunClean("j");
+  ASSERT_TRUE(run.ok);
+  const SatId victim = HighestNonMaster(run.clean);
+  auto rover = ReadRinexObs((run.data / "gnss" / "rover.obs").string());
+  ASSERT_TRUE(rover.ok()) << rover.error().ToString();
+  ASSERT_GT(rover->epochs.size(), 40u);
+  constexpr double kExcessM = 9.4;
+  for (size_t k = 20; k < rover->epochs.size(); ++k) {
+    std::erase_if(rover->epochs[k].sats, [&](const SatObservation& so) { return k < 25 && so.sat == victim; });
+    for (SatObservation& so : rover->epochs[k].sats) {
+      if (so.sat != victim) continue;
+      for (SignalObservation& sg : so.signals) {
+        const std::optional<double> lambda_m = WavelengthM(victim.system, sg.signal.band);
+        if (sg.has_code()) sg.pseudorange_m += kExcessM;
+        if (sg.has_carrier() && lambda_m) sg.carrier_cycles += kExcessM / *lambda_m;
+        if (sg.has_cn0()) sg.cn0_dbhz -= 7.0;
+      }
+    }
+  }
+  const fs::path jumped = run.data / "gnss" / "rover_jump.obs";
+  ASSERT_TRUE(WriteRinexObs304(*rover, jumped.string()).ok());
+  struct Out {
+    Metrics m;
+    int jumps = -1, outliers = -1;
+  };
+  auto run_with = [&](double gate_m, const std::string& name) {
+    TdlaRunRequest req = run.req;
+    req.method = "3dla-cl";
+    req.window.link_jump_gate_m = gate_m;
+    const fs::path out = RunInto(req, jumped.string(), name);
+    Out o;
+    o.jumps = RunJsonCount(out, "link_jumps");
+    o.outliers = RunJsonCount(out, "phase_outliers");
+    o.m = EvaluateRun(out, run.data);
+    fs::remove_all(out);
+    return o;
+  };
+  const Out on = run_with(TdlaWindowOptions{}.link_jump_gate_m, "jon");
+  const Out off = run_with(0.0, "joff");
+  EXPECT_GE(on.jumps, 1);
+  EXPECT_EQ(off.jumps, 0);
+  EXPECT_LT(on.outliers, off.outliers);
+  // Measured: 1 jump, 1 carrier outlier against 3, 3D max 0.101 against 0.102 m, 30 fixed
+  // epochs in both, none wrong against 3 (with --link-jump restart 3 as well: the victim's
+  // reflected carrier on a new chain).
+  EXPECT_LT(on.m.err3d.max, 0.2);
+  EXPECT_EQ(on.m.wrong_fixed_epochs, 0);
+  EXPECT_GT(on.m.fixed_epochs, 0);
+  fs::remove_all(run.data);
+  fs::remove_all(run.clean);
+}
+
 TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   TdlaWindowOptions o;
   EXPECT_TRUE(ApplyTdlaMethod("3dla", &o));
@@ -607,6 +674,14 @@ TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   o.vs.fixed_map_keyframes = 0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("fixed_map_keyframes"), std::string::npos);
+  o = {};
+  o.link_jump_gate_m = -0.5;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("link_jump_gate_m"), std::string::npos);
+  o = {};
+  o.link_jump_gate_mps = -1.0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("link_jump_gate_mps"), std::string::npos);
   TdlaRunRequest req;
   req.dataset = "/nonexistent/dataset";
   req.out = TempDir("bad").string();
