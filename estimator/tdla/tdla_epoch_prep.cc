@@ -388,35 +388,33 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     MasterChange change = link || !no_slip || !o.bridge_master_changes
                               ? MasterChange{}
                               : FindMasterChange(a->key, ep->t);
+    // A new chain starts at the ambiguity the predicted state implies; a link or a bridge
+    // carries one on.
     const double predicted = DdCarrierAmbiguityAt(m, kf.pose, c.pose, ep->offset);
-    if ((link || change.via_w != nullptr) && o.link_jump_gate_m > 0) {
-      // The chain carried on against the predicted state: a jump beyond what the LIO's
-      // prediction can be off over the gap is a slip or a reflection's onset that neither
-      // the LLI nor the triple difference saw (too few signals to judge; docs/tdla.md
-      // "Cycle slips").
-      const double carried = link ? last->second.amb->value
-                                  : (change.via_s ? change.via_s->value : 0.0) - change.via_w->value;
-      const double gap_s = link ? ep->t - last->second.t : o.max_link_gap_s;
-      if (CarriedAmbiguityJumps(predicted - carried, m.wavelength_m, gap_s, o.link_jump_gate_m,
-                                 o.link_jump_gate_mps)) {
-        link = false;
-        change = MasterChange{};
-        ++st->link_jumps;
-        if (o.link_jump_suspends) {
-          // A jump by metres is as likely a reflection's onset as a slip: the carrier leaves
-          // like a post-fit outlier's (below), not only its chain.
-          jumped.push_back(p);
-          ++jumps_of_master[p.master];
-          continue;
-        }
-      }
-    }
+    a->value = predicted;
     if (link) {
       a->value = last->second.amb->value;
     } else if (change.via_w != nullptr) {
       a->value = (change.via_s ? change.via_s->value : 0.0) - change.via_w->value;
-    } else {
+    }
+    // The chain carried on against the predicted state: a jump beyond what the LIO's
+    // prediction can be off over the gap is a slip or a reflection's onset that neither the
+    // LLI nor the triple difference saw (too few signals to judge; docs/tdla.md "Cycle slips").
+    if ((link || change.via_w != nullptr) && o.link_jump_gate_m > 0 &&
+        CarriedAmbiguityJumps(predicted - a->value, m.wavelength_m,
+                              link ? ep->t - last->second.t : o.max_link_gap_s, o.link_jump_gate_m,
+                              o.link_jump_gate_mps)) {
+      link = false;
+      change = MasterChange{};
       a->value = predicted;
+      ++st->link_jumps;
+      if (o.link_jump_suspends) {
+        // A jump by metres is as likely a reflection's onset as a slip: the carrier leaves
+        // like a post-fit outlier's (below), not only its chain.
+        jumped.push_back(p);
+        ++jumps_of_master[p.master];
+        continue;
+      }
     }
     Residual r;
     if (ep->offset != nullptr) {
