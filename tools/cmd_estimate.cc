@@ -44,6 +44,7 @@ struct EstimateArgs {
   double elevation_mask_deg = 15.0;
   std::string init_pose;       // -m lio
   int lio_window = 10;         // -m lio
+  int lio_map_keyframes = lio::LioOptions{}.map_keyframes;  // lio, lc, 3dla*
   double lio_max_duration_s = 0.0;
   int pcm_window = 60;            // 3dla-ne: --pcm-window
   double vs_weight = 1.0;         // 3dla*: --vs-weight
@@ -72,6 +73,7 @@ struct EstimateArgs {
   double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // 3dla-ne: --nlos-hold
   double link_jump_gate_m = tdla::TdlaWindowOptions{}.link_jump_gate_m;  // 3dla*: --link-jump-gate
   std::string link_jump = "suspend";  // 3dla*: --link-jump
+  double td_threshold_cycles = tdla::TdSlipOptions{}.threshold_cycles;  // 3dla*: --td-threshold
 };
 
 Result<Eigen::Vector3d> ParseBasePos(const std::string& text) {
@@ -170,7 +172,7 @@ int RunEstimate(EstimateArgs a) {
   if (a.method == "lio") {  // LiDAR/IMU only: no GNSS inputs (tools/estimate_lio.h)
     return RunLioEstimate(
         {a.dataset, a.out, a.init_pose, a.lio_window, a.lio_max_duration_s, a.lidar_loss,
-         a.ground_patch_window});
+         a.ground_patch_window, a.lio_map_keyframes});
   }
   Status st = ResolveInputs(&a);
   if (!st) return ReportError(st.error());
@@ -201,7 +203,8 @@ int RunEstimate(EstimateArgs a) {
                             a.nlos_cn0_only_margin, a.ground_patch_window, a.code_cn0_margin,
                             a.offset_rw_horizontal, a.offset_rw_up, a.min_code_pairs,
                             a.vs_map_keyframes, a.hold_min_pairs, a.cold_fix_min_pairs,
-                            a.phase_ratio, a.ambiguity_ratio, a.nlos_hold_s, a.link_jump_gate_m, a.link_jump});
+                            a.phase_ratio, a.ambiguity_ratio, a.nlos_hold_s, a.link_jump_gate_m, a.link_jump,
+                            a.td_threshold_cycles, a.lio_map_keyframes});
   }
   if (a.method == "rtk") {
     return RunRtkEstimate({a.dataset, a.rover, a.base, a.navs, base_pos, a.out,
@@ -310,6 +313,10 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "lio: initial body pose e,n,u,qw,qx,qy,qz[,ve,vn,vu] (default: first truth row)");
   app->add_option("--lio-window", a->lio_window, "lio: keyframes in the sliding window")
       ->capture_default_str();
+  app->add_option("--lio-map-keyframes", a->lio_map_keyframes,
+                  "lio, lc, 3dla*: keyframes whose features form the LiDAR's local map (at 1 m "
+                  "per keyframe, about that many metres of road behind the car)")
+      ->capture_default_str();
   app->add_option("--pcm-window", a->pcm_window, "3dla-ne: keyframes of the NLOS point-cloud map (n_NL)")
       ->capture_default_str();
   app->add_option("--vs-weight", a->vs_weight, "3dla*: multiplies the virtual-satellite balancing weight")
@@ -362,6 +369,10 @@ void RegisterEstimateCommand(CommandRegistry& r) {
                   "3dla*: what a jump beyond --link-jump-gate does: suspend = the satellite's "
                   "carrier leaves for 1 s (a reflection's onset), restart = a new chain")
       ->check(CLI::IsMember({"suspend", "restart"}))
+      ->capture_default_str();
+  app->add_option("--td-threshold", a->td_threshold_cycles,
+                  "3dla*: a carrier whose triple difference (epoch to epoch, clock and motion "
+                  "removed) exceeds this many cycles has slipped (the paper's N_TD threshold)")
       ->capture_default_str();
   app->add_option("--ambiguity-ratio", a->ambiguity_ratio,
                   "3dla*: sigma_N / sigma_phase of the link between an ambiguity's epochs (eq. 15); "

@@ -14,7 +14,7 @@ int RunLioEstimate(const LioEstimateInputs& in) {
   if (!loss) return ReportError(BadInput("--lidar-loss must be 'huber' or 'cauchy'"));
   auto r = lio::RunLioOnDataset(
       {in.dataset, in.out, in.init_pose, in.window_keyframes, in.max_duration_s, *loss,
-       in.ground_patch_window});
+       in.ground_patch_window, in.map_keyframes});
   if (!r.ok()) return ReportError(r.error());
   for (const std::string& w : r->warnings) Warn(w);
   std::cout << "canyon estimate -m lio: " << r->frames << " of " << r->sweep_files << " sweeps, "

@@ -21,6 +21,7 @@ struct LioEstimateInputs {
   double max_duration_s = 0.0;  // 0: all sweeps
   std::string lidar_loss = "cauchy";  // --lidar-loss huber | cauchy
   int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
+  int map_keyframes = lio::LioOptions{}.map_keyframes;  // --lio-map-keyframes
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -88,7 +88,7 @@ int RunLc(const TdlaEstimateInputs& in) {
   t0 = Clock::now();
   if (int rc = RunLioEstimate({in.dataset, (out_dir / "lio").string(), in.init_pose,
                                in.lio_window, in.lio_max_duration_s, in.lidar_loss,
-                               in.ground_patch_window});
+                               in.ground_patch_window, in.lio_map_keyframes});
       rc != 0) {
     return rc;
   }
@@ -193,6 +193,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.base_pos = in.base_pos;
   req.init_pose = in.init_pose;
   req.lio_window = in.lio_window;
+  req.lio_map_keyframes = in.lio_map_keyframes;
   req.max_duration_s = in.lio_max_duration_s;
   req.window.elevation_mask_deg = in.elevation_mask_deg;
   req.window.nlos.window_keyframes = in.pcm_window;
@@ -206,6 +207,7 @@ int RunTdla(const TdlaEstimateInputs& in) {
   req.window.nlos.flag_hold_s = in.nlos_hold_s;
   req.window.link_jump_gate_m = in.link_jump_gate_m;
   req.window.link_jump_suspends = in.link_jump != "restart";
+  req.window.slips.threshold_cycles = in.td_threshold_cycles;
   req.window.map_offset = in.map_offset != "off";
   req.window.map_offset_drift_rate = in.map_offset == "drift" || in.map_offset == "drift-vehicle";
   req.window.drift_rate_vehicle_frame = in.map_offset == "drift-vehicle";

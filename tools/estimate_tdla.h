@@ -68,6 +68,8 @@ struct TdlaEstimateInputs {
   double nlos_hold_s = tdla::NlosMapOptions{}.flag_hold_s;  // --nlos-hold (3dla-ne)
   double link_jump_gate_m = tdla::TdlaWindowOptions{}.link_jump_gate_m;  // --link-jump-gate
   std::string link_jump = "suspend";  // --link-jump: suspend | restart
+  double td_threshold_cycles = tdla::TdSlipOptions{}.threshold_cycles;  // --td-threshold
+  int lio_map_keyframes = lio::LioOptions{}.map_keyframes;  // --lio-map-keyframes
 };
 
 // Exit code: 0 done, 1 job failed, 2 bad input.

@@ -15,7 +15,10 @@ namespace canyon::lio {
 struct LioOptions {
   // Sliding window and keyframes.
   int window_keyframes = 10;                // keyframes in the optimisation window
-  int map_keyframes = 30;                   // keyframes whose features form the local map
+  // Keyframes whose features form the local map (session 18: 100, was 30). At 1 m per keyframe
+  // 30 kept 30-40 m of road; in urban_canyon_2 seed 3's 30 s outage the LIO then lagged 1.2-1.7
+  // m/s (75 m after 165 s, LIO alone); with 100 it was 8 m off (docs/lio.md "Local map").
+  int map_keyframes = 100;
   double keyframe_translation_m = 1.0;      // a sweep becomes a keyframe after this motion,
   double keyframe_rotation_deg = 5.0;       // or this rotation,
   double keyframe_interval_s = 0.5;         // or this time since the last keyframe
@@ -43,14 +46,14 @@ struct LioOptions {
   // Planar features: 20 per ring sector (not the extractor's 40): fewer candidates to test for
   // planarity, most of which the 1500-feature map budget dropped anyway (docs/lio.md, measured
   // on urban_canyon_1; 15 let the box-room test drift 0.19 m in height, 20 keeps it at 2 cm).
-  // The patch windows stay fixed (max_patch_half_window = w, the extractor before session 13;
-  // --ground-patch-window): the widened ones bring the ground in and cut the LIO's climb on
-  // urban_canyon_1 seed 1 from 11.4 to 3.3 m 3D mean, but 3dla-ne, tuned on the fixed ones,
-  // lost fixes with them (docs/lio.md "Ground patches").
+  // The patch windows widen on the ground (the extractor's max_patch_half_window, 15;
+  // --ground-patch-window; session 18, before it the fixed windows of 5 columns): with the fixed
+  // ones ~30 of the 300 factors of a sweep were ground, and down a featureless street the LIO's
+  // height and pitch wandered until its own map was a ramp that held the car back (test
+  // LioCorridor.*; docs/lio.md "Ground patches").
   lidar::PlaneFeatureOptions features = [] {
     lidar::PlaneFeatureOptions f;
     f.max_per_sector = 20;
-    f.max_patch_half_window = f.curvature_half_window;
     return f;
   }();
   lidar::LocalMapOptions map;

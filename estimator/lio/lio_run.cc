@@ -53,6 +53,7 @@ Result<LioRunSummary> RunLioOnDataset(const LioRunRequest& in) {
   opt.window_keyframes = in.window_keyframes;
   opt.lidar_loss = in.lidar_loss;
   opt.features.max_patch_half_window = in.ground_patch_window;
+  opt.map_keyframes = in.map_keyframes;
   opt.extrinsic = meta->Extrinsic();
   const std::string extrinsic_source =
       meta->lidar.has_extrinsic ? "meta.json" : "default (UrbanNav: R = I, p = [0, 0, 0.28] m)";

@@ -27,6 +27,7 @@ struct LioRunRequest {
   double max_duration_s = 0.0;  // 0: all sweeps
   RobustLoss lidar_loss = RobustLoss::kCauchy;  // --lidar-loss
   int ground_patch_window = LioOptions{}.features.max_patch_half_window;  // --ground-patch-window
+  int map_keyframes = LioOptions{}.map_keyframes;  // --lio-map-keyframes
 };
 
 struct LioRunSummary {

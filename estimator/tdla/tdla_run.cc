@@ -89,6 +89,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
   if (!meta.ok()) return meta.error();
   lio::LioOptions lopt;
   lopt.window_keyframes = in.lio_window;
+  lopt.map_keyframes = in.lio_map_keyframes;
   lopt.lidar_loss = in.lidar_loss;
   lopt.features.max_patch_half_window = in.ground_patch_window;
   lopt.extrinsic = meta->Extrinsic();
@@ -222,6 +223,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"link_jump_gate_m", wopt.link_jump_gate_m},
                   {"link_jump_gate_mps", wopt.link_jump_gate_mps},
                   {"link_jump_suspends", wopt.link_jump_suspends},
+                  {"td_threshold_cycles", wopt.slips.threshold_cycles},
                   {"code_deweight_margin_db", wopt.nlos.code_deweight_margin_db},
                   {"hold_sigma_cycles", wopt.hold_sigma_cycles},
                   {"offset_rw_horizontal_m_per_sqrt_m", wopt.map_offset_rw_m_per_sqrt_m},
@@ -233,6 +235,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"vs_map", VsMapName(wopt.vs.map)},
                   {"vs_map_keyframes", wopt.vs.fixed_map_keyframes},
                   {"lio_window_keyframes", lopt.window_keyframes},
+                  {"lio_map_keyframes", lopt.map_keyframes},
                   {"lidar_loss", lio::RobustLossName(lopt.lidar_loss)},
                   {"ground_patch_window", lopt.features.max_patch_half_window},
                   {"code_loss", lio::RobustLossName(wopt.code_loss)},

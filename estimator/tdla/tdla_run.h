@@ -29,6 +29,7 @@ struct TdlaRunRequest {
   std::optional<Eigen::Vector3d> base_pos;
   std::string init_pose;
   int lio_window = 10;
+  int lio_map_keyframes = lio::LioOptions{}.map_keyframes;  // --lio-map-keyframes
   double max_duration_s = 0.0;
   lio::RobustLoss lidar_loss = lio::RobustLoss::kCauchy;  // the LIO's point-to-plane factors
   int ground_patch_window = lio::LioOptions{}.features.max_patch_half_window;  // --ground-patch-window

@@ -5,6 +5,7 @@ canyon_test(lio_test
     marginalization_test.cc
     relative_error_test.cc
     lio_estimator_test.cc
+    lio_corridor_test.cc
     robust_loss_test.cc
     lidar_meta_test.cc
   DEPS canyon_estimator Ceres::ceres

@@ -9,6 +9,7 @@
 #include "core/geodesy.h"
 #include "estimator/lio/lio_estimator.h"
 #include "estimator/lio/so3.h"
+#include "tests/lio/ring_sweep.h"
 
 namespace canyon::lio {
 namespace {
@@ -59,34 +60,15 @@ struct MovingBox {
 lidar::ScanCloud Sweep(int index, const Eigen::Vector3d& v, const MovingBox* bus = nullptr) {
   const Eigen::Vector3d lo(-30, -8, 0), hi(45, 11, 7);
   const Eigen::Vector3d pillar_lo(6, 3, 0), pillar_hi(8, 5, 7);  // breaks the symmetry along x
-  lidar::ScanCloud c;
-  c.start_gpst_ns = kT0Ns + index * 100'000'000LL;
-  c.sweep_period_s = 0.1;
-  c.num_rings = 16;
-  c.has_ring = true;
-  c.has_time = true;
-  const int columns = 900;
-  for (int col = 0; col < columns; ++col) {
-    const double dt = 0.1 * col / columns;
-    const double t = index * 0.1 + dt;
-    const Eigen::Vector3d o = TruePosition(t, v) + kQ * kLidarInBody;
-    for (int ring = 0; ring < 16; ++ring) {
-      const double el = (-15.0 + 2.0 * ring) * kDegToRad, az = -2.0 * kPi * col / columns;
-      const Eigen::Vector3d d_l(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      const Eigen::Vector3d d = kQ * d_l;
-      double r = std::min(RayBox(o, d, lo, hi), EnterBox(o, d, pillar_lo, pillar_hi));
-      if (bus != nullptr) {
-        r = std::min(r, EnterBox(o, d, bus->lo0 + bus->v_mps * t, bus->hi0 + bus->v_mps * t));
-      }
-      if (r > 80) continue;
-      lidar::ScanPoint p;
-      p.p_lidar_m = r * d_l;
-      p.time_offset_s = dt;
-      p.ring = ring;
-      c.points.push_back(p);
-    }
-  }
-  return c;
+  return testing::RingSweep(
+      index, kT0Ns, kQ, [&v](double t) { return Eigen::Vector3d(TruePosition(t, v) + kQ * kLidarInBody); },
+      [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t) {
+        double r = std::min(RayBox(o, d, lo, hi), EnterBox(o, d, pillar_lo, pillar_hi));
+        if (bus != nullptr) {
+          r = std::min(r, EnterBox(o, d, bus->lo0 + bus->v_mps * t, bus->hi0 + bus->v_mps * t));
+        }
+        return r;
+      });
 }
 
 std::vector<imu::ImuSample> Imu(double duration_s) {

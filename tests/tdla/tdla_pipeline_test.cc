@@ -682,6 +682,15 @@ TEST(TdlaPipeline, MethodsAndOptionsAreValidated) {
   o.link_jump_gate_mps = -1.0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_NE(why.find("link_jump_gate_mps"), std::string::npos);
+  o = {};
+  o.slips.threshold_cycles = 0.0;  // --td-threshold
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("threshold_cycles"), std::string::npos);
+  lio::LioOptions lo;  // --lio-map-keyframes
+  EXPECT_TRUE(lo.IsValid(&why)) << why;
+  lo.map_keyframes = 0;
+  EXPECT_FALSE(lo.IsValid(&why));
+  EXPECT_NE(why.find("map_keyframes"), std::string::npos);
   TdlaRunRequest req;
   req.dataset = "/nonexistent/dataset";
   req.out = TempDir("bad").string();
