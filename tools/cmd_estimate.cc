@@ -314,8 +314,8 @@ void RegisterEstimateCommand(CommandRegistry& r) {
   app->add_option("--lio-window", a->lio_window, "lio: keyframes in the sliding window")
       ->capture_default_str();
   app->add_option("--lio-map-keyframes", a->lio_map_keyframes,
-                  "lio, lc, 3dla*: keyframes whose features form the LiDAR's local map (at 1 m "
-                  "per keyframe, about that many metres of road behind the car)")
+                  "lio, lc, 3dla*: keyframes whose features form the LiDAR's local map (a "
+                  "keyframe every 1 m, 5 deg or 0.5 s; docs/lio.md \"Local map\")")
       ->capture_default_str();
   app->add_option("--pcm-window", a->pcm_window, "3dla-ne: keyframes of the NLOS point-cloud map (n_NL)")
       ->capture_default_str();
