@@ -242,6 +242,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   st->nlos_excluded += ep->nlos;
   st->nlos_s += Since(t0);
   // Cycle slips: LLI, and the triple difference on the predicted state (not in 3dla-cl).
+  const bool td = o.lidar_slip_detection && o.triple_difference;
   std::vector<bool> slip(n, false);
   std::vector<int> td_index(n, -1);
   for (int i = 0; i < n; ++i) {
@@ -252,7 +253,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
                       s.range_rover_m - s.range_base_m, ((s.lli_rover | s.lli_base) & 1) != 0,
                       s.los_rover_ecef, !nlos[i]});
   }
-  if (o.lidar_slip_detection) {
+  if (td) {
     const TdSlipResult r = slips.Detect(ep->t, ep->td);
     for (int i = 0; i < n; ++i) {
       if (td_index[i] >= 0) slip[i] = r.slip[td_index[i]];
@@ -400,7 +401,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
     // The chain carried on against the predicted state: a jump beyond what the LIO's
     // prediction can be off over the gap is a slip or a reflection's onset that neither the
     // LLI nor the triple difference saw (too few signals to judge; docs/tdla.md "Cycle slips").
-    if ((link || change.via_w != nullptr) && o.link_jump_gate_m > 0 &&
+    if ((link || change.via_w != nullptr) && o.lidar_slip_detection && o.link_jump_gate_m > 0 &&
         CarriedAmbiguityJumps(predicted - a->value, m.wavelength_m,
                               link ? ep->t - last->second.t : o.max_link_gap_s, o.link_jump_gate_m,
                               o.link_jump_gate_mps)) {

@@ -66,7 +66,8 @@ bool ApplyTdlaMethod(const std::string& method, TdlaWindowOptions* o) {
     o->nlos_exclusion = true;
     o->lidar_slip_detection = true;
   } else if (method == "3dla-cl") {
-    // The full method without the LiDAR/IMU-aided slip detection (LLI only).
+    // The full method without the LiDAR/IMU-aided slip checks (the triple difference and the
+    // link gate): the LLI only.
     o->nlos_exclusion = true;
     o->lidar_slip_detection = false;
   } else {
@@ -211,6 +212,7 @@ Result<TdlaRunSummary> RunTdlaOnDataset(const TdlaRunRequest& in) {
                   {"nlos_map", wopt.corrected_map ? "corrected" : "drifted"},
                   {"pcm_window_keyframes", wopt.nlos.window_keyframes},
                   {"lidar_slip_detection", wopt.lidar_slip_detection},
+                  {"triple_difference", wopt.triple_difference},
                   {"vs_weight", wopt.vs.vs_weight},
                   {"doppler_to_code_ratio", wopt.weights.doppler_to_code_ratio},
                   {"code_to_phase_ratio", wopt.weights.code_to_phase_ratio},

@@ -50,7 +50,11 @@ struct TdlaWindowOptions {
   PoseGraphOptions graph;
   bool nlos_exclusion = true;        // 3dla-ne; false: 3dla, 3dla-cl
   bool corrected_map = true;         // --nlos-map corrected (pose graph) | drifted
-  bool lidar_slip_detection = true;  // false: 3dla-cl (LLI only)
+  // The LiDAR/IMU-aided slip checks on the predicted state: the triple difference and the link
+  // gate below (link_jump_gate_m). false: 3dla-cl, the LLI alone (session 19; before it 3dla-cl
+  // kept the link gate, itself a check of the carrier against the LIO's prediction).
+  bool lidar_slip_detection = true;
+  bool triple_difference = true;     // with lidar_slip_detection; false: the link gate alone
   bool use_doppler = true;
   double elevation_mask_deg = 15.0;
   double max_code_innovation_m = 30.0;  // DD code at the prediction beyond this: dropped
@@ -61,7 +65,7 @@ struct TdlaWindowOptions {
   double max_link_gap_s = 2.0;          // no constant-ambiguity link across longer gaps
   // A link (or a master-change bridge) whose carried ambiguity is further than
   // link_jump_gate_m + link_jump_gate_mps * gap (metres along the DD line of sight) from the
-  // one the predicted state implies has jumped (0 = off). The triple difference needs several
+  // one the predicted state implies has jumped (0 = off; off with lidar_slip_detection). The triple difference needs several
   // signals to judge; this needs none: urban_canyon_2 seed 1's reflected master came back
   // 9.4 m long after a 2 s gap, its one pair linked and pulled the window 13 m east
   // (docs/tdla.md "Cycle slips"). A jumped pair leaves the epoch and its satellite's carrier

@@ -582,8 +582,8 @@ TEST(TdlaPipeline, LostMastersKeepTheChainsThroughTheOldMastersChains) {
 // A reflection's onset while the satellite was away, without LLI: a high satellite (not a
 // master) drops out for 0.5 s (epochs 21-25) and comes back with code and carrier 9.4 m long
 // and its C/N0 7 dB down (below the fix gate's 5 dB, above the C/N0-only NLOS margin of 10 dB),
-// as urban_canyon_2 seed 1's master did. 3dla-cl (LLI only), so that the triple difference
-// cannot judge it: the link gate takes the carrier out before the solve (the carried ambiguity
+// as urban_canyon_2 seed 1's master did. 3dla-ne without the triple difference (the link gate
+// alone judges it): the gate takes the carrier out before the solve (the carried ambiguity
 // is 49 cycles off the prediction; link_jump_suspends); with the gate off the linked carrier
 // enters the solve, pulls the window and is found only afterwards as a post-fit outlier.
 TEST(TdlaPipeline, CarrierJumpAfterAGapLeavesBeforeTheSolve) {
@@ -614,7 +614,8 @@ TEST(TdlaPipeline, CarrierJumpAfterAGapLeavesBeforeTheSolve) {
   };
   auto run_with = [&](double gate_m, const std::string& name) {
     TdlaRunRequest req = run.req;
-    req.method = "3dla-cl";
+    req.method = "3dla-ne";
+    req.window.triple_difference = false;
     req.window.link_jump_gate_m = gate_m;
     const fs::path out = RunInto(req, jumped.string(), name);
     Out o;
@@ -628,6 +629,15 @@ TEST(TdlaPipeline, CarrierJumpAfterAGapLeavesBeforeTheSolve) {
   const Out off = run_with(0.0, "joff");
   EXPECT_GE(on.jumps, 1);
   EXPECT_EQ(off.jumps, 0);
+  // 3dla-cl (the LLI alone) has no link gate either.
+  {
+    TdlaRunRequest req = run.req;
+    req.method = "3dla-cl";
+    const fs::path out = RunInto(req, jumped.string(), "jcl");
+    EXPECT_EQ(RunJsonCount(out, "link_jumps"), 0);
+    EXPECT_EQ(RunJsonCount(out, "td_slips"), 0);
+    fs::remove_all(out);
+  }
   EXPECT_LT(on.outliers, off.outliers);
   // Measured: 1 jump, 1 carrier outlier against 3, 3D max 0.101 against 0.102 m, 30 fixed
   // epochs in both, none wrong against 3 (with --link-jump restart 3 as well: the victim's
