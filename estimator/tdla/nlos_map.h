@@ -10,7 +10,7 @@
 // point + radius_m); if at any step at least min_neighbours map points lie within radius_m,
 // the satellite is blocked (NLOS). Our addition: above the highest map point of an open-topped
 // wall column (its top cut by the LiDAR's upper field of view, tdla_options.h) the line of
-// sight is blocked too. nanoflann stays in nlos_map.cc.
+// sight is blocked too. The map points sit in a uniform grid (nlos_map.cc).
 #pragma once
 
 #include <cstdint>

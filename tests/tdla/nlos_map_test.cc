@@ -1,8 +1,12 @@
 // NLOS detection on the sliding-window point-cloud map against a synthetic wall: a satellite
 // behind it is flagged, one above it or on the open side is not; the map follows corrected
 // keyframe poses and keeps only the last n keyframes.
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +170,90 @@ TEST(NlosMap, NearestPlaneRejectsCornersLinesAndEmptyMaps) {
   corner.AddKeyframe(0, MapPose{}, edge);
   EXPECT_FALSE(corner.NearestPlane(Eigen::Vector3d(0.1, 0.1, 1.0), 12, 1.0, 0.05, &p_a, &n));
   EXPECT_TRUE(corner.NearestPlane(Eigen::Vector3d(0.1, 0.1, 1.0), 12, 1.0, 0.5, &p_a, &n));
+}
+
+// The map's grid against brute force over every point: random planar patches and scattered
+// points under a rotated, shifted keyframe pose; lines of sight at random directions (the
+// map-point test alone: open-topped columns off) and nearest planes at radii below, at and above
+// the search radius (the grid's first ring and its widened search).
+TEST(NlosMap, GridAgreesWithBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Eigen::Vector3d> body;
+  for (int patch = 0; patch < 40; ++patch) {
+    const Eigen::Vector3d c(15 * u(rng), 15 * u(rng), 5 + 5 * u(rng));
+    const Eigen::Vector3d a = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Eigen::Vector3d b = a.cross(Eigen::Vector3d(u(rng), u(rng), u(rng))).normalized();
+    for (int i = 0; i < 150; ++i) body.push_back(c + 2.0 * u(rng) * a + 2.0 * u(rng) * b);
+  }
+  for (int i = 0; i < 1500; ++i) body.emplace_back(15 * u(rng), 15 * u(rng), 5 + 5 * u(rng));
+  MapPose pose;
+  pose.p_enu_m = Eigen::Vector3d(3.2, -1.7, 0.4);
+  pose.q_enu_body = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.1, 0.2, 1.0).normalized()));
+  std::vector<Eigen::Vector3d> enu;
+  double top = -1e300;
+  for (const auto& p : body) {
+    enu.push_back(pose.q_enu_body.toRotationMatrix() * p + pose.p_enu_m);
+    top = std::max(top, enu.back().z());
+  }
+  const auto count_within = [&](const Eigen::Vector3d& q, double r) {
+    int n = 0;
+    for (const auto& p : enu) n += (q - p).squaredNorm() <= r * r ? 1 : 0;
+    return n;
+  };
+  int blocked = 0, clear = 0, planes = 0, none = 0;
+  for (double radius : {0.3, 0.6, 1.1}) {
+    for (int k : {1, 3, 6}) {
+      NlosMapOptions o;
+      o.voxel_size_m = 0.0;
+      o.open_top_columns = false;
+      o.radius_m = radius;
+      o.min_neighbours = k;
+      o.max_distance_m = 40.0;
+      NlosMap map(o);
+      map.AddKeyframe(0, pose, body);
+      for (int ray = 0; ray < 60; ++ray) {
+        const Eigen::Vector3d p(10 * u(rng), 10 * u(rng), 1.5 + u(rng));
+        const Eigen::Vector3d los = NlosMap::LosFromAzEl(3.14159265358979 * u(rng), 0.75 * (1.0 + u(rng)));
+        bool expect = false;
+        for (double s = o.start_distance_m; s <= o.max_distance_m && !expect; s += o.step_m) {
+          const Eigen::Vector3d q = p + s * los.normalized();
+          if (q.z() > top + radius) break;
+          expect = count_within(q, radius) >= k;
+        }
+        EXPECT_EQ(map.IsBlocked(p, los), expect) << "radius " << radius << " k " << k << " ray " << ray;
+        (expect ? blocked : clear) += 1;
+      }
+      for (double max_d : {0.4 * radius, radius, 2.5 * radius}) {
+        for (int q_i = 0; q_i < 40; ++q_i) {
+          const Eigen::Vector3d q(15 * u(rng), 15 * u(rng), 5 + 5 * u(rng));
+          std::vector<std::pair<double, int>> d;
+          for (int i = 0; i < static_cast<int>(enu.size()); ++i) d.emplace_back((q - enu[i]).squaredNorm(), i);
+          std::sort(d.begin(), d.end());
+          const int kn = 5;
+          Eigen::Vector3d p_a, n;
+          const bool ok = map.NearestPlane(q, kn, max_d, 100.0, &p_a, &n);
+          if (d[kn - 1].first > max_d * max_d) {
+            EXPECT_FALSE(ok);
+            ++none;
+            continue;
+          }
+          Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+          for (int i = 0; i < kn; ++i) mean += enu[d[i].second];
+          mean /= kn;
+          // The five may be collinear only by chance (then no plane); otherwise the same points.
+          if (!ok) continue;
+          EXPECT_NEAR((p_a - mean).norm(), 0.0, 1e-9);
+          ++planes;
+        }
+      }
+    }
+  }
+  // Both verdicts and both plane outcomes were exercised.
+  EXPECT_GT(blocked, 50);
+  EXPECT_GT(clear, 50);
+  EXPECT_GT(planes, 100);
+  EXPECT_GT(none, 50);
 }
 
 }  // namespace
