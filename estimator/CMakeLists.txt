@@ -61,6 +61,7 @@ canyon_library(canyon_estimator
     lidar/scan_cloud.cc
     lidar/deskew.cc
     lidar/point_kdtree.cc
+    lidar/point_grid.cc
     lidar/plane_features.cc
     lidar/local_map.cc
     lidar/point_to_plane_factor.cc

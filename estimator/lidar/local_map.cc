@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "estimator/lidar/plane_features.h"
-#include "estimator/lidar/point_kdtree.h"
+#include "estimator/lidar/point_grid.h"
 
 namespace canyon::lidar {
 
@@ -27,9 +27,10 @@ bool LocalMapOptions::IsValid(std::string* why) const {
 
 // The points live beside their tree on the heap, so moving the map keeps the tree valid.
 struct LocalFeatureMap::Tree {
-  explicit Tree(std::vector<Eigen::Vector3d> pts) : points(std::move(pts)), kd(&points) {}
+  Tree(std::vector<Eigen::Vector3d> pts, double radius_m)
+      : points(std::move(pts)), grid(&points, radius_m) {}
   std::vector<Eigen::Vector3d> points;
-  PointKdTree kd;
+  PointGrid grid;
 };
 
 LocalFeatureMap::LocalFeatureMap(const LocalMapOptions& options) : options_(options) {}
@@ -86,7 +87,9 @@ void LocalFeatureMap::Rebuild() {
   tree_.reset();
   std::vector<Eigen::Vector3d> all;
   for (const auto& [id, pts] : keyframes_) all.insert(all.end(), pts.begin(), pts.end());
-  if (!all.empty()) tree_ = std::make_unique<Tree>(std::move(all));
+  // Cells of 0.5 m: most queries on walls and ground find their k neighbours in the first ring
+  // (measured on 60 s of urban_canyon_1: 1.5 m cells spent 15 % more in the searches).
+  if (!all.empty()) tree_ = std::make_unique<Tree>(std::move(all), std::min(options_.max_neighbour_distance_m, 0.5));
 }
 
 bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& query,
@@ -110,7 +113,7 @@ bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& que
     if (std::abs(d) > o.max_plane_fit_m) return false;
     sum2 += d * d;
   }
-  // Three well-spread neighbours: a = nearest to the query (nb[0] as the k-d tree orders them),
+  // Three well-spread neighbours: a = nearest to the query (nb[0]: neighbours come nearest first),
   // b = farthest from a, c = farthest from the line a-b; all projected onto the fitted plane.
   auto project = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p - (p - c).dot(n_fit) * n_fit); };
   const Eigen::Vector3d& a = nb[0];
@@ -152,10 +155,8 @@ bool LocalFeatureMap::FindPlane(const Eigen::Vector3d& p_enu_m, PlaneMatch* matc
   const int k = std::clamp(options_.k_neighbours, 3, 64);
   uint32_t idx[64];
   double d2[64];
-  const int found = tree_->kd.Knn(p_enu_m, k, idx, d2);
+  const int found = tree_->grid.NearestWithin(p_enu_m, k, options_.max_neighbour_distance_m, idx, d2);
   if (found < k) return false;
-  const double max_d2 = options_.max_neighbour_distance_m * options_.max_neighbour_distance_m;
-  if (d2[found - 1] > max_d2) return false;
   std::vector<Eigen::Vector3d> nb;
   nb.reserve(found);
   for (int i = 0; i < found; ++i) nb.push_back(tree_->points[idx[i]]);

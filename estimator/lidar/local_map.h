@@ -1,5 +1,6 @@
-// The local feature map: planar features of recent keyframes in ENU, a nanoflann k-d tree over
-// all of them (rebuilt on every AddKeyframe / RemoveKeyframe / Update), and the plane correspondence of
+// The local feature map: planar features of recent keyframes in ENU, a uniform grid over all of
+// them (point_grid.h; rebuilt on every AddKeyframe / RemoveKeyframe / Update), and the plane
+// correspondence of
 // a query point (the paper's Sec. III-C, eq. 21):
 //   - the k nearest map points within max_neighbour_distance_m,
 //   - least-squares plane (centroid + eigenvector of the smallest covariance eigenvalue),
@@ -10,7 +11,6 @@
 //     n = ((p_a - p_b) x (p_a - p_c)) / |(p_a - p_b) x (p_a - p_c)|
 //     (the paper's garbled eq. 21 in its intended form) is the fitted plane's normal, and the
 //     point-to-plane distance is (p - p_a) . n.
-// nanoflann stays inside point_kdtree.cc.
 #pragma once
 
 #include <cstdint>
@@ -77,7 +77,7 @@ class LocalFeatureMap {
 
   LocalMapOptions options_;
   std::map<int64_t, std::vector<Eigen::Vector3d>> keyframes_;
-  std::unique_ptr<Tree> tree_;  // all keyframes' points, concatenated, and their k-d tree
+  std::unique_ptr<Tree> tree_;  // all keyframes' points, concatenated, and their grid
 };
 
 // The plane test alone (what FindPlane does on its neighbours): exposed for tests and reuse.

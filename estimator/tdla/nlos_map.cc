@@ -3,95 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
-#include <utility>
 
 #include <Eigen/Eigenvalues>
 
+#include "estimator/lidar/point_grid.h"
+
 namespace canyon::tdla {
 
-// A uniform grid over the ENU map points (cell edge a hair above the search radius, so that
-// every point within the radius of a query lies in the 3 x 3 x 3 cells around it): built in
-// linear time, where a k-d tree's build took most of the map's time (the map is re-placed after
-// every batch of keyframes). Cells live in an open-addressing hash table; each holds a range of
-// `order`, the point indices sorted by cell (ascending within a cell).
 struct NlosMap::Tree {
-  struct Slot {
-    uint64_t key = kEmpty;
-    uint32_t begin = 0, count = 0;
-  };
-  static constexpr uint64_t kEmpty = ~uint64_t{0};
   std::vector<Eigen::Vector3d> pts;
-  std::vector<uint32_t> order;
-  std::vector<Slot> slots;  // size a power of two
-  double cell_m = 1.0;
-
-  static int64_t Coord(double x, double cell) { return static_cast<int64_t>(std::floor(x / cell)); }
-  static uint64_t Key(int64_t i, int64_t j, int64_t k) {
-    const auto c = [](int64_t v) { return static_cast<uint64_t>(v + (int64_t{1} << 20)) & 0x1FFFFF; };
-    return (c(i) << 42) | (c(j) << 21) | c(k);
-  }
-  size_t Probe(uint64_t key) const {  // the slot holding key, or the empty slot where it goes
-    uint64_t h = key * 0x9E3779B97F4A7C15ULL;
-    h ^= h >> 29;
-    const size_t mask = slots.size() - 1;
-    size_t i = static_cast<size_t>(h) & mask;
-    while (slots[i].key != key && slots[i].key != kEmpty) i = (i + 1) & mask;
-    return i;
-  }
-  void Build(double cell) {
-    cell_m = cell;
-    size_t cap = 16;
-    while (cap < 2 * pts.size()) cap <<= 1;
-    slots.assign(cap, Slot{});
-    std::vector<uint32_t> slot_of(pts.size());
-    for (size_t n = 0; n < pts.size(); ++n) {
-      const Eigen::Vector3d& p = pts[n];
-      const uint64_t key = Key(Coord(p.x(), cell), Coord(p.y(), cell), Coord(p.z(), cell));
-      const size_t i = Probe(key);
-      slots[i].key = key;
-      ++slots[i].count;
-      slot_of[n] = static_cast<uint32_t>(i);
-    }
-    uint32_t next = 0;
-    for (Slot& sl : slots) {
-      sl.begin = next;
-      next += sl.count;
-      sl.count = 0;
-    }
-    order.resize(pts.size());
-    for (size_t n = 0; n < pts.size(); ++n) {
-      Slot& sl = slots[slot_of[n]];
-      order[sl.begin + sl.count++] = static_cast<uint32_t>(n);
-    }
-  }
-  // Squared distance in the order nanoflann's L2 adaptor summed it (the k-d tree before).
-  static double Dist2(const Eigen::Vector3d& q, const Eigen::Vector3d& p) {
-    double d2 = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double d = q[i] - p[i];
-      d2 += d * d;
-    }
-    return d2;
-  }
-  // Calls f(index, squared distance) for every point in the cells within `reach` cells of q's
-  // cell; f returns false to stop. False when stopped.
-  template <class F>
-  bool ForEachNear(const Eigen::Vector3d& q, int reach, F&& f) const {
-    const int64_t ci = Coord(q.x(), cell_m), cj = Coord(q.y(), cell_m), ck = Coord(q.z(), cell_m);
-    for (int64_t i = ci - reach; i <= ci + reach; ++i) {
-      for (int64_t j = cj - reach; j <= cj + reach; ++j) {
-        for (int64_t k = ck - reach; k <= ck + reach; ++k) {
-          const Slot& sl = slots[Probe(Key(i, j, k))];
-          if (sl.key == kEmpty) continue;
-          for (uint32_t m = sl.begin; m < sl.begin + sl.count; ++m) {
-            if (!f(order[m], Dist2(q, pts[order[m]]))) return false;
-          }
-        }
-      }
-    }
-    return true;
-  }
+  std::unique_ptr<lidar::PointGrid> grid;  // over pts, cell = the search radius
 };
 
 NlosMap::NlosMap(const NlosMapOptions& options) : options_(options) {}
@@ -186,9 +109,7 @@ void NlosMap::Rebuild() {
       }
     }
   }
-  // 1e-9 above the radius: a point at exactly the radius stays within the neighbouring cells
-  // whatever the rounding of x / cell.
-  tree_->Build(options_.radius_m * (1.0 + 1e-9));
+  tree_->grid = std::make_unique<lidar::PointGrid>(&tree_->pts, options_.radius_m);
   dirty_ = false;
 }
 
@@ -199,20 +120,13 @@ LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::
   if (el < options_.min_elevation_deg * 3.14159265358979323846 / 180.0) return LosClass::kClear;
   const Eigen::Vector3d u = los_enu.normalized();
   const int k = options_.min_neighbours;
-  const double r2 = options_.radius_m * options_.radius_m;
   const double min_wall_top = p_antenna_enu_m.z() + options_.wall_min_height_m;
   bool above_open_column = false;
   for (double s = options_.start_distance_m; s <= options_.max_distance_m; s += options_.step_m) {
     const Eigen::Vector3d q = p_antenna_enu_m + s * u;
     const bool below_map_top = q.z() <= max_up_m_ + options_.radius_m;
     if (below_map_top) {
-      // At least k map points within the radius (the k-th nearest within it).
-      int found = 0;
-      const bool all = tree_->ForEachNear(q, 1, [&](uint32_t, double d2) {
-        found += d2 <= r2 ? 1 : 0;
-        return found < k;
-      });
-      if (!all) return LosClass::kBlocked;
+      if (tree_->grid->AtLeastWithinRadius(q, k)) return LosClass::kBlocked;
     }
     if (options_.open_top_columns) {
       if (above_open_column) {
@@ -237,28 +151,9 @@ bool NlosMap::NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_dis
                            Eigen::Vector3d* n_enu) {
   if (dirty_) Rebuild();
   if (tree_->pts.empty() || k < 3) return false;
-  // The k nearest points within max_distance_m, nearest first (ties by index). The cells next
-  // to q's hold every point within the radius (the cell edge); when k of them lie that close
-  // they are the k nearest, else the search widens to max_distance_m.
-  const double max_d2 = max_distance_m * max_distance_m;
-  std::vector<std::pair<double, uint32_t>> near;
-  const auto search = [&](int reach, double within2) {
-    near.clear();
-    tree_->ForEachNear(q_enu_m, reach, [&](uint32_t i, double d2) {
-      if (d2 <= within2) near.emplace_back(d2, i);
-      return true;
-    });
-    if (near.size() < static_cast<size_t>(k)) return false;
-    std::partial_sort(near.begin(), near.begin() + k, near.end());
-    return true;
-  };
-  const double r2 = options_.radius_m * options_.radius_m;
-  if (!search(1, std::min(r2, max_d2))) {
-    const int reach = static_cast<int>(std::ceil(max_distance_m / tree_->cell_m * (1.0 + 1e-9)));
-    if (max_d2 <= r2 || !search(std::max(reach, 1), max_d2)) return false;
-  }
   std::vector<uint32_t> idx(static_cast<size_t>(k));
-  for (int i = 0; i < k; ++i) idx[i] = near[i].second;
+  std::vector<double> d2(static_cast<size_t>(k));
+  if (tree_->grid->NearestWithin(q_enu_m, k, max_distance_m, idx.data(), d2.data()) < k) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (uint32_t i : idx) mean += tree_->pts[i];
   mean /= static_cast<double>(k);
