@@ -27,10 +27,8 @@ bool LocalMapOptions::IsValid(std::string* why) const {
 
 // The points live beside their tree on the heap, so moving the map keeps the tree valid.
 struct LocalFeatureMap::Tree {
-  Tree(std::vector<Eigen::Vector3d> pts, double radius_m)
-      : points(std::move(pts)), grid(&points, radius_m) {}
   std::vector<Eigen::Vector3d> points;
-  PointGrid grid;
+  PointGrid grid;  // over points
 };
 
 LocalFeatureMap::LocalFeatureMap(const LocalMapOptions& options) : options_(options) {}
@@ -84,12 +82,12 @@ std::vector<int64_t> LocalFeatureMap::KeyframeIds() const {
 size_t LocalFeatureMap::NumPoints() const { return tree_ ? tree_->points.size() : 0; }
 
 void LocalFeatureMap::Rebuild() {
-  tree_.reset();
-  std::vector<Eigen::Vector3d> all;
-  for (const auto& [id, pts] : keyframes_) all.insert(all.end(), pts.begin(), pts.end());
+  if (!tree_) tree_ = std::make_unique<Tree>();  // kept: its buffers serve the next rebuild
+  tree_->points.clear();
+  for (const auto& [id, pts] : keyframes_) tree_->points.insert(tree_->points.end(), pts.begin(), pts.end());
   // Cells of 0.5 m: most queries on walls and ground find their k neighbours in the first ring
   // (measured on 60 s of urban_canyon_1: 1.5 m cells spent 15 % more in the searches).
-  if (!all.empty()) tree_ = std::make_unique<Tree>(std::move(all), std::min(options_.max_neighbour_distance_m, 0.5));
+  tree_->grid.Build(&tree_->points, std::min(options_.max_neighbour_distance_m, 0.5));
 }
 
 bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& query,
@@ -151,7 +149,7 @@ bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& que
 }
 
 bool LocalFeatureMap::FindPlane(const Eigen::Vector3d& p_enu_m, PlaneMatch* match) const {
-  if (!tree_ || !p_enu_m.allFinite()) return false;
+  if (!tree_ || tree_->points.empty() || !p_enu_m.allFinite()) return false;
   const int k = std::clamp(options_.k_neighbours, 3, 64);
   uint32_t idx[64];
   double d2[64];

@@ -17,13 +17,16 @@ double Dist2(const Eigen::Vector3d& q, const Eigen::Vector3d& p) {
 
 }  // namespace
 
-PointGrid::PointGrid(const std::vector<Eigen::Vector3d>* points, double radius_m)
-    : points_(points), radius_m_(radius_m), cell_m_(radius_m * (1.0 + 1e-9)) {
+void PointGrid::Build(const std::vector<Eigen::Vector3d>* points, double radius_m) {
+  points_ = points;
+  radius_m_ = radius_m;
+  cell_m_ = radius_m * (1.0 + 1e-9);
   const std::vector<Eigen::Vector3d>& pts = *points_;
   size_t cap = 16;
   while (cap < 2 * pts.size()) cap <<= 1;
   slots_.assign(cap, Slot{});
-  std::vector<uint32_t> slot_of(pts.size());
+  std::vector<uint32_t>& slot_of = slot_of_;
+  slot_of.resize(pts.size());
   for (size_t n = 0; n < pts.size(); ++n) {
     const Eigen::Vector3d& p = pts[n];
     const uint64_t key = Key(Coord(p.x()), Coord(p.y()), Coord(p.z()));
@@ -81,6 +84,7 @@ bool PointGrid::ForEachNear(const Eigen::Vector3d& q, int reach, F&& f) const {
 
 bool PointGrid::AtLeastWithinRadius(const Eigen::Vector3d& q, int k) const {
   if (k <= 0) return true;
+  if (size() == 0) return false;
   const double r2 = radius_m_ * radius_m_;
   int found = 0;
   return !ForEachNear(q, 1, [&](uint32_t, double d2) {
@@ -91,7 +95,7 @@ bool PointGrid::AtLeastWithinRadius(const Eigen::Vector3d& q, int k) const {
 
 int PointGrid::NearestWithin(const Eigen::Vector3d& q, int k, double max_distance_m,
                              uint32_t* indices, double* squared_distances) const {
-  if (k <= 0 || points_->empty() || !q.allFinite()) return 0;
+  if (k <= 0 || size() == 0 || !q.allFinite()) return 0;
   const double max_d2 = max_distance_m * max_distance_m;
   const double r2 = radius_m_ * radius_m_;
   std::vector<std::pair<double, uint32_t>> near;

@@ -19,9 +19,13 @@ namespace canyon::lidar {
 
 class PointGrid {
  public:
-  PointGrid(const std::vector<Eigen::Vector3d>* points, double radius_m);
+  PointGrid() = default;  // empty: no points
+  PointGrid(const std::vector<Eigen::Vector3d>* points, double radius_m) { Build(points, radius_m); }
+  // (Re)builds over `points`, reusing the grid's buffers (a map rebuilt after every keyframe
+  // would otherwise fault in fresh pages each time).
+  void Build(const std::vector<Eigen::Vector3d>* points, double radius_m);
 
-  size_t size() const { return points_->size(); }
+  size_t size() const { return points_ ? points_->size() : 0; }
   double radius_m() const { return radius_m_; }
 
   // True when at least k points lie within radius_m of q (the k-th nearest within it).
@@ -47,9 +51,9 @@ class PointGrid {
   template <class F>
   bool ForEachNear(const Eigen::Vector3d& q, int reach, F&& f) const;
 
-  const std::vector<Eigen::Vector3d>* points_;
+  const std::vector<Eigen::Vector3d>* points_ = nullptr;
   double radius_m_ = 1.0, cell_m_ = 1.0;
-  std::vector<uint32_t> order_;
+  std::vector<uint32_t> order_, slot_of_;
   std::vector<Slot> slots_;  // size a power of two, at least twice the points
 };
 

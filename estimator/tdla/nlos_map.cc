@@ -14,7 +14,7 @@ namespace canyon::tdla {
 
 struct NlosMap::Tree {
   std::vector<Eigen::Vector3d> pts;
-  std::unique_ptr<lidar::PointGrid> grid;  // over pts, cell = the search radius
+  lidar::PointGrid grid;  // over pts, cell = the search radius
 };
 
 NlosMap::NlosMap(const NlosMapOptions& options) : options_(options) {}
@@ -90,7 +90,8 @@ uint64_t NlosMap::ColumnKey(double e, double n) const {
 }
 
 void NlosMap::Rebuild() {
-  tree_ = std::make_unique<Tree>();
+  if (!tree_) tree_ = std::make_unique<Tree>();  // kept: its buffers serve the next rebuild
+  tree_->pts.clear();
   max_up_m_ = -1e300;
   columns_.clear();
   tree_->pts.reserve(NumPoints());
@@ -109,7 +110,7 @@ void NlosMap::Rebuild() {
       }
     }
   }
-  tree_->grid = std::make_unique<lidar::PointGrid>(&tree_->pts, options_.radius_m);
+  tree_->grid.Build(&tree_->pts, options_.radius_m);
   dirty_ = false;
 }
 
@@ -126,7 +127,7 @@ LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::
     const Eigen::Vector3d q = p_antenna_enu_m + s * u;
     const bool below_map_top = q.z() <= max_up_m_ + options_.radius_m;
     if (below_map_top) {
-      if (tree_->grid->AtLeastWithinRadius(q, k)) return LosClass::kBlocked;
+      if (tree_->grid.AtLeastWithinRadius(q, k)) return LosClass::kBlocked;
     }
     if (options_.open_top_columns) {
       if (above_open_column) {
@@ -153,7 +154,7 @@ bool NlosMap::NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_dis
   if (tree_->pts.empty() || k < 3) return false;
   std::vector<uint32_t> idx(static_cast<size_t>(k));
   std::vector<double> d2(static_cast<size_t>(k));
-  if (tree_->grid->NearestWithin(q_enu_m, k, max_distance_m, idx.data(), d2.data()) < k) return false;
+  if (tree_->grid.NearestWithin(q_enu_m, k, max_distance_m, idx.data(), d2.data()) < k) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (uint32_t i : idx) mean += tree_->pts[i];
   mean /= static_cast<double>(k);

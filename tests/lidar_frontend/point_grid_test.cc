@@ -71,7 +71,7 @@ TEST(PointGrid, PointsExactlyAtTheRadiusAreFound) {
   const PointGrid grid(&pts, r);
   uint32_t idx[7];
   double d2[7];
-  for (const Eigen::Vector3d q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(r, -2 * r, r)}) {
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(r, -2 * r, r)}) {
     EXPECT_EQ(grid.NearestWithin(q, 7, r, idx, d2), 7);
     EXPECT_TRUE(grid.AtLeastWithinRadius(q, 7));
     EXPECT_FALSE(grid.AtLeastWithinRadius(q, 8));  // the next ones are sqrt(2) r away
