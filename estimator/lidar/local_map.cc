@@ -25,7 +25,7 @@ bool LocalMapOptions::IsValid(std::string* why) const {
   return true;
 }
 
-// The points live beside their tree on the heap, so moving the map keeps the tree valid.
+// The points live beside their grid on the heap, so moving the map keeps the grid valid.
 struct LocalFeatureMap::Tree {
   std::vector<Eigen::Vector3d> points;
   PointGrid grid;  // over points

@@ -1,7 +1,6 @@
 // The local feature map: planar features of recent keyframes in ENU, a uniform grid over all of
 // them (point_grid.h; rebuilt on every AddKeyframe / RemoveKeyframe / Update), and the plane
-// correspondence of
-// a query point (the paper's Sec. III-C, eq. 21):
+// correspondence of a query point (the paper's Sec. III-C, eq. 21):
 //   - the k nearest map points within max_neighbour_distance_m,
 //   - least-squares plane (centroid + eigenvector of the smallest covariance eigenvalue),
 //     accepted when l1 <= max_plane_ratio * l2, l2 >= min_spread_ratio * l3 and every

@@ -5,7 +5,7 @@
 // whatever the rounding of x / cell; cells live in an open-addressing hash table, each a range
 // of the point indices sorted by cell (ascending within a cell). Squared distances are summed
 // over x, y, z in that order (as nanoflann's L2 adaptor does), so the neighbours, their order
-// and the tests on them are those of the k-d tree before (ties by index).
+// and the tests on them are those of the k-d trees before, up to exact ties (here by index).
 // The points must outlive the grid and not change.
 #pragma once
 
