@@ -66,9 +66,9 @@ struct TdlaWindowOptions {
   // A link (or a master-change bridge) whose carried ambiguity is further than
   // link_jump_gate_m + link_jump_gate_mps * gap (metres along the DD line of sight) from the
   // one the predicted state implies has jumped (0 = off; also off without lidar_slip_detection).
-  // The triple difference needs several signals to judge; this needs none: urban_canyon_2 seed 1's reflected master came back
-  // 9.4 m long after a 2 s gap, its one pair linked and pulled the window 13 m east
-  // (docs/tdla.md "Cycle slips"). A jumped pair leaves the epoch and its satellite's carrier
+  // The triple difference needs several signals to judge; this needs none: urban_canyon_2
+  // seed 1's reflected master came back 9.4 m long after a 2 s gap, its one pair linked and
+  // pulled the window 13 m east (docs/tdla.md "Cycle slips"). A jumped pair leaves the epoch and its satellite's carrier
   // (the master's when half its pairs jumped) leaves for carrier_suspect_s, as after a post-fit
   // carrier outlier; with link_jump_suspends false the pair starts a new chain instead.
   double link_jump_gate_m = 0.5;
