@@ -1,7 +1,6 @@
 #include "estimator/lidar/point_grid.h"
 
 #include <algorithm>
-#include <utility>
 
 namespace canyon::lidar {
 namespace {
@@ -98,27 +97,32 @@ int PointGrid::NearestWithin(const Eigen::Vector3d& q, int k, double max_distanc
   if (k <= 0 || size() == 0 || !q.allFinite()) return 0;
   const double max_d2 = max_distance_m * max_distance_m;
   const double r2 = radius_m_ * radius_m_;
-  std::vector<std::pair<double, uint32_t>> near;
+  // The k smallest (squared distance, index) pairs seen so far, ascending, in the caller's arrays.
+  int n = 0;
+  const auto before = [&](double d2, uint32_t i, int j) {
+    return d2 < squared_distances[j] || (d2 == squared_distances[j] && i < indices[j]);
+  };
   const auto search = [&](int reach, double within2) {
-    near.clear();
+    n = 0;
     ForEachNear(q, reach, [&](uint32_t i, double d2) {
-      if (d2 <= within2) near.emplace_back(d2, i);
+      if (!(d2 <= within2) || (n == k && !before(d2, i, k - 1))) return true;
+      int j = n < k ? n++ : k - 1;
+      for (; j > 0 && before(d2, i, j - 1); --j) {
+        squared_distances[j] = squared_distances[j - 1];
+        indices[j] = indices[j - 1];
+      }
+      squared_distances[j] = d2;
+      indices[j] = i;
       return true;
     });
-    return near.size() >= static_cast<size_t>(k);
+    return n == k;
   };
   // The cells next to q's hold every point within radius_m: k of them that close are the k
   // nearest. Otherwise every cell that can hold a point within max_distance_m.
   if (!search(1, std::min(r2, max_d2)) && max_d2 > r2) {
     search(static_cast<int>(std::floor(max_distance_m / radius_m_)) + 1, max_d2);
   }
-  const size_t n = std::min(near.size(), static_cast<size_t>(k));
-  std::partial_sort(near.begin(), near.begin() + static_cast<long>(n), near.end());
-  for (size_t i = 0; i < n; ++i) {
-    indices[i] = near[i].second;
-    squared_distances[i] = near[i].first;
-  }
-  return static_cast<int>(n);
+  return n;
 }
 
 }  // namespace canyon::lidar
