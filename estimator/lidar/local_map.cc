@@ -26,7 +26,7 @@ bool LocalMapOptions::IsValid(std::string* why) const {
 }
 
 // The points live beside their grid on the heap, so moving the map keeps the grid valid.
-struct LocalFeatureMap::Tree {
+struct LocalFeatureMap::Cloud {
   std::vector<Eigen::Vector3d> points;
   PointGrid grid;  // over points
 };
@@ -79,15 +79,15 @@ std::vector<int64_t> LocalFeatureMap::KeyframeIds() const {
   return ids;
 }
 
-size_t LocalFeatureMap::NumPoints() const { return tree_ ? tree_->points.size() : 0; }
+size_t LocalFeatureMap::NumPoints() const { return cloud_ ? cloud_->points.size() : 0; }
 
 void LocalFeatureMap::Rebuild() {
-  if (!tree_) tree_ = std::make_unique<Tree>();  // kept: its buffers serve the next rebuild
-  tree_->points.clear();
-  for (const auto& [id, pts] : keyframes_) tree_->points.insert(tree_->points.end(), pts.begin(), pts.end());
+  if (!cloud_) cloud_ = std::make_unique<Cloud>();  // kept: its buffers serve the next rebuild
+  cloud_->points.clear();
+  for (const auto& [id, pts] : keyframes_) cloud_->points.insert(cloud_->points.end(), pts.begin(), pts.end());
   // Cells of 0.5 m: most queries on walls and ground find their k neighbours in the first ring
   // (measured on 60 s of urban_canyon_1: 1.5 m cells spent 15 % more in the searches).
-  tree_->grid.Build(&tree_->points, std::min(options_.max_neighbour_distance_m, 0.5));
+  cloud_->grid.Build(&cloud_->points, std::min(options_.max_neighbour_distance_m, 0.5));
 }
 
 bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& query,
@@ -149,15 +149,15 @@ bool FitPlane(const std::vector<Eigen::Vector3d>& nb, const Eigen::Vector3d& que
 }
 
 bool LocalFeatureMap::FindPlane(const Eigen::Vector3d& p_enu_m, PlaneMatch* match) const {
-  if (!tree_ || tree_->points.empty() || !p_enu_m.allFinite()) return false;
+  if (!cloud_ || cloud_->points.empty() || !p_enu_m.allFinite()) return false;
   const int k = std::clamp(options_.k_neighbours, 3, 64);
   uint32_t idx[64];
   double d2[64];
-  const int found = tree_->grid.NearestWithin(p_enu_m, k, options_.max_neighbour_distance_m, idx, d2);
+  const int found = cloud_->grid.NearestWithin(p_enu_m, k, options_.max_neighbour_distance_m, idx, d2);
   if (found < k) return false;
   std::vector<Eigen::Vector3d> nb;
   nb.reserve(found);
-  for (int i = 0; i < found; ++i) nb.push_back(tree_->points[idx[i]]);
+  for (int i = 0; i < found; ++i) nb.push_back(cloud_->points[idx[i]]);
   return FitPlane(nb, p_enu_m, options_, match);
 }
 

@@ -51,12 +51,12 @@ class LocalFeatureMap {
   LocalFeatureMap(const LocalFeatureMap&) = delete;
   LocalFeatureMap& operator=(const LocalFeatureMap&) = delete;
 
-  // Replaces a keyframe already stored under `id`. Rebuilds the tree.
+  // Replaces a keyframe already stored under `id`. Rebuilds the grid.
   void AddKeyframe(int64_t id, std::vector<Eigen::Vector3d> points_enu_m);
-  // False when `id` is not stored. Rebuilds the tree.
+  // False when `id` is not stored. Rebuilds the grid.
   bool RemoveKeyframe(int64_t id);
   // Adds (or replaces) `add_id` and removes `remove_ids` (absent ids are ignored) with ONE
-  // rebuild of the tree: the sliding map of the LIO (a new keyframe in, the oldest out).
+  // rebuild of the grid: the sliding map of the LIO (a new keyframe in, the oldest out).
   void Update(int64_t add_id, std::vector<Eigen::Vector3d> points_enu_m,
               const std::vector<int64_t>& remove_ids);
   void Clear();
@@ -70,13 +70,13 @@ class LocalFeatureMap {
   bool FindPlane(const Eigen::Vector3d& p_enu_m, PlaneMatch* match) const;
 
  private:
-  struct Tree;
+  struct Cloud;
   void Store(int64_t id, std::vector<Eigen::Vector3d> points_enu_m);  // no rebuild
   void Rebuild();
 
   LocalMapOptions options_;
   std::map<int64_t, std::vector<Eigen::Vector3d>> keyframes_;
-  std::unique_ptr<Tree> tree_;  // all keyframes' points, concatenated, and their grid
+  std::unique_ptr<Cloud> cloud_;  // all keyframes' points, concatenated, and their grid
 };
 
 // The plane test alone (what FindPlane does on its neighbours): exposed for tests and reuse.

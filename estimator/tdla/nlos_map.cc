@@ -12,7 +12,7 @@
 
 namespace canyon::tdla {
 
-struct NlosMap::Tree {
+struct NlosMap::Cloud {
   std::vector<Eigen::Vector3d> pts;
   lidar::PointGrid grid;  // over pts, cell = the search radius
 };
@@ -90,16 +90,16 @@ uint64_t NlosMap::ColumnKey(double e, double n) const {
 }
 
 void NlosMap::Rebuild() {
-  if (!tree_) tree_ = std::make_unique<Tree>();  // kept: its buffers serve the next rebuild
-  tree_->pts.clear();
+  if (!cloud_) cloud_ = std::make_unique<Cloud>();  // kept: its buffers serve the next rebuild
+  cloud_->pts.clear();
   max_up_m_ = -1e300;
   columns_.clear();
-  tree_->pts.reserve(NumPoints());
+  cloud_->pts.reserve(NumPoints());
   for (const auto& [id, k] : keyframes_) {
     const Eigen::Matrix3d R = k.pose.q_enu_body.normalized().toRotationMatrix();
     for (size_t i = 0; i < k.points_body_m.size(); ++i) {
       const Eigen::Vector3d q = R * k.points_body_m[i] + k.pose.p_enu_m;
-      tree_->pts.push_back(q);
+      cloud_->pts.push_back(q);
       max_up_m_ = std::max(max_up_m_, q.z());
       if (!options_.open_top_columns) continue;
       Column& c = columns_[ColumnKey(q.x(), q.y())];
@@ -110,13 +110,13 @@ void NlosMap::Rebuild() {
       }
     }
   }
-  tree_->grid.Build(&tree_->pts, options_.radius_m);
+  cloud_->grid.Build(&cloud_->pts, options_.radius_m);
   dirty_ = false;
 }
 
 LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::Vector3d& los_enu) {
   if (dirty_) Rebuild();
-  if (tree_->pts.empty()) return LosClass::kClear;
+  if (cloud_->pts.empty()) return LosClass::kClear;
   const double el = std::asin(std::clamp(los_enu.z() / los_enu.norm(), -1.0, 1.0));
   if (el < options_.min_elevation_deg * 3.14159265358979323846 / 180.0) return LosClass::kClear;
   const Eigen::Vector3d u = los_enu.normalized();
@@ -127,7 +127,7 @@ LosClass NlosMap::Classify(const Eigen::Vector3d& p_antenna_enu_m, const Eigen::
     const Eigen::Vector3d q = p_antenna_enu_m + s * u;
     const bool below_map_top = q.z() <= max_up_m_ + options_.radius_m;
     if (below_map_top) {
-      if (tree_->grid.AtLeastWithinRadius(q, k)) return LosClass::kBlocked;
+      if (cloud_->grid.AtLeastWithinRadius(q, k)) return LosClass::kBlocked;
     }
     if (options_.open_top_columns) {
       if (above_open_column) {
@@ -151,16 +151,16 @@ bool NlosMap::NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_dis
                            double max_deviation_m, Eigen::Vector3d* p_a_enu_m,
                            Eigen::Vector3d* n_enu) {
   if (dirty_) Rebuild();
-  if (tree_->pts.empty() || k < 3) return false;
+  if (cloud_->pts.empty() || k < 3) return false;
   std::vector<uint32_t> idx(static_cast<size_t>(k));
   std::vector<double> d2(static_cast<size_t>(k));
-  if (tree_->grid.NearestWithin(q_enu_m, k, max_distance_m, idx.data(), d2.data()) < k) return false;
+  if (cloud_->grid.NearestWithin(q_enu_m, k, max_distance_m, idx.data(), d2.data()) < k) return false;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (uint32_t i : idx) mean += tree_->pts[i];
+  for (uint32_t i : idx) mean += cloud_->pts[i];
   mean /= static_cast<double>(k);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (uint32_t i : idx) {
-    const Eigen::Vector3d d = tree_->pts[i] - mean;
+    const Eigen::Vector3d d = cloud_->pts[i] - mean;
     cov += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
@@ -169,7 +169,7 @@ bool NlosMap::NearestPlane(const Eigen::Vector3d& q_enu_m, int k, double max_dis
   // Collinear points (less than 1 cm rms across the line) span no plane.
   if (!(eig.eigenvalues()(1) > 1e-4 * k)) return false;
   for (uint32_t i : idx) {
-    if (std::abs((tree_->pts[i] - mean).dot(n)) > max_deviation_m) return false;
+    if (std::abs((cloud_->pts[i] - mean).dot(n)) > max_deviation_m) return false;
   }
   *p_a_enu_m = mean;
   *n_enu = n.normalized();

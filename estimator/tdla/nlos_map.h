@@ -80,13 +80,13 @@ class NlosMap {
     bool open = false;      // that point came from the top ring
     int count = 0;
   };
-  struct Tree;
+  struct Cloud;
   void Rebuild();
   uint64_t ColumnKey(double e, double n) const;
 
   NlosMapOptions options_;
   std::map<int64_t, Keyframe> keyframes_;
-  std::unique_ptr<Tree> tree_;
+  std::unique_ptr<Cloud> cloud_;
   bool dirty_ = true;
   double max_up_m_ = 0.0;
   std::unordered_map<uint64_t, Column> columns_;

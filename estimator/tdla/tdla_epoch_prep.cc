@@ -242,7 +242,6 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
   st->nlos_excluded += ep->nlos;
   st->nlos_s += Since(t0);
   // Cycle slips: LLI, and the triple difference on the predicted state (not in 3dla-cl).
-  const bool td = o.lidar_slip_detection && o.triple_difference;
   std::vector<bool> slip(n, false);
   std::vector<int> td_index(n, -1);
   for (int i = 0; i < n; ++i) {
@@ -253,7 +252,7 @@ std::unique_ptr<Epoch> TdlaWindow::Impl::Prepare(const lio::WindowFrame& kf,
                       s.range_rover_m - s.range_base_m, ((s.lli_rover | s.lli_base) & 1) != 0,
                       s.los_rover_ecef, !nlos[i]});
   }
-  if (td) {
+  if (o.UsesTripleDifference()) {
     const TdSlipResult r = slips.Detect(ep->t, ep->td);
     for (int i = 0; i < n; ++i) {
       if (td_index[i] >= 0) slip[i] = r.slip[td_index[i]];

@@ -202,7 +202,7 @@ void TdlaWindow::AfterSolve(ceres::Problem* problem, const std::vector<lio::Wind
   const auto t0 = Clock::now();
   m.Solved(problem, &stats_);
   // The triple difference of the next epoch refers to the solved position.
-  if (!m.cur->epochs.empty() && m.o.lidar_slip_detection && m.o.triple_difference) {
+  if (!m.cur->epochs.empty() && m.o.UsesTripleDifference()) {
     Epoch& ep = *m.cur->epochs.back();
     const Eigen::Vector3d p =
         m.frame.EnuToEcef(AntennaWorldEnu<double>(ep.pose_k, ep.pose_k1, ep.offset, ep.link));

@@ -55,6 +55,7 @@ struct TdlaWindowOptions {
   // kept the link gate, itself a check of the carrier against the LIO's prediction).
   bool lidar_slip_detection = true;
   bool triple_difference = true;     // with lidar_slip_detection; false: the link gate alone
+  bool UsesTripleDifference() const { return lidar_slip_detection && triple_difference; }
   bool use_doppler = true;
   double elevation_mask_deg = 15.0;
   double max_code_innovation_m = 30.0;  // DD code at the prediction beyond this: dropped
